@@ -1,0 +1,115 @@
+// capillary/core/scene.h — the scene description: what a YAML scene file says, in SI units.
+//
+//   capillary::Scene scene = capillary::loadScene("cases/dam-break/scene.yaml",
+//                                                 /*overrides=*/{"solver.cfl=0.5"});
+//
+// A scene is validated strictly against one declared schema (scene_schema.cpp): every
+// key has a type, a unit, a default, a range and a line of help; an unknown key, a wrong
+// type or a value out of range throws capillary::Error naming the file, the key path
+// and the line. `capillary-run --help-scene` prints the schema.
+//
+// YAML layout (every key optional unless marked required):
+//
+//   domain:   {min: [x,y,z] m (required), max: [x,y,z] m (required), dx: m (required)}
+//   time:     {end: s = 1.0, fps: 1/s = 24}
+//   gravity:  [gx,gy,gz] m/s^2 = [0,-9.81,0]
+//   fluid:
+//     density: kg/m^3 = 1000
+//     bodies:                       # a list; each element has exactly one shape key
+//       - box:    {min: [..] m, max: [..] m, velocity: [..] m/s = [0,0,0],
+//                  angular_velocity: [..] rad/s = [0,0,0]}
+//       - sphere: {center: [..] m, radius: m, velocity: [..] m/s = [0,0,0],
+//                  angular_velocity: [..] rad/s = [0,0,0]}
+//   colliders:                      # a list; each element has exactly one shape key
+//     - box:        {min: [..] m, max: [..] m}
+//     - sphere:     {center: [..] m, radius: m}
+//     - half_space: {point: [..] m, normal: [..] (normalised on load)}
+//   solver:
+//     transfer: apic | flip = apic
+//     flip_ratio: [0,1] = 0.95        (FLIP/PIC blend; only with transfer: flip)
+//     cfl: (0, 10] = 1.0              (voxels a particle may move per substep)
+//     max_substeps: per frame = 1000
+//     particles_per_cell: = 8         (seeding density)
+//     min_particles_per_cell / max_particles_per_cell: = 3 / 16 (reseeding range)
+//     particle_radius: voxels = 1.0   (r of the Zhu-Bridson fluid surface)
+//     particle_search_radius: voxels = 2.0   (R >= particle_radius)
+//     pressure_rtol: = 1e-8           (default KSP rtol; -pressure_ksp_rtol overrides)
+//   output: {dir: path = "out", every: frames = 1}
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace capillary {
+
+using Vec3d = std::array<double, 3>;
+
+enum class ShapeKind { Box, Sphere, HalfSpace };
+
+// An analytic shape. Box uses min/max; Sphere uses center/radius; HalfSpace uses
+// point/normal (solid on the side the normal points away from: φ = (x−point)·normal).
+struct Shape {
+    ShapeKind kind = ShapeKind::Box;
+    Vec3d min{0, 0, 0}, max{0, 0, 0};
+    Vec3d center{0, 0, 0};
+    double radius = 0;
+    Vec3d point{0, 0, 0}, normal{0, 1, 0};
+};
+
+struct FluidBody {
+    Shape shape;                       // Box or Sphere
+    Vec3d velocity{0, 0, 0};           // m/s, initial
+    Vec3d angularVelocity{0, 0, 0};    // rad/s about the body's centre, initial
+};
+
+struct Collider {
+    std::string name;                  // "colliders[i].<shape>" for messages
+    Shape shape;
+};
+
+enum class Transfer { Apic, Flip };
+
+struct Scene {
+    std::string sourceFile;            // the YAML file it came from ("<built-in>" for the default)
+    std::string resolvedYaml;          // the full scene with every default filled in
+
+    struct Domain { Vec3d min{}, max{}; double dx = 0; } domain;
+    struct Time { double end = 1.0; double fps = 24; } time;
+    Vec3d gravity{0, -9.81, 0};
+    struct Fluid {
+        double density = 1000;
+        std::vector<FluidBody> bodies;
+    } fluid;
+    std::vector<Collider> colliders;
+    struct Solver {
+        Transfer transfer = Transfer::Apic;
+        double flipRatio = 0.95;
+        double cfl = 1.0;
+        int maxSubsteps = 1000;
+        int particlesPerCell = 8;
+        int minParticlesPerCell = 3;
+        int maxParticlesPerCell = 16;
+        double particleRadius = 1.0;        // voxels (r / dx)
+        double particleSearchRadius = 2.0;  // voxels (R / dx)
+        double pressureRtol = 1e-8;
+    } solver;
+    struct Output { std::string dir = "out"; int every = 1; } output;
+};
+
+// Loads and validates a scene file, applying `overrides` ("key.path=value", the value
+// parsed as YAML; list elements addressed by index, e.g. "fluid.bodies.0.box.min=[0,0,0]")
+// before validation. Throws capillary::Error on any problem.
+Scene loadScene(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// Same, from YAML text (`sourceName` is used in messages).
+Scene loadSceneFromString(const std::string& yaml, const std::string& sourceName,
+                          const std::vector<std::string>& overrides = {});
+
+// The built-in default scene (a dam break around a sphere collider) as YAML text.
+const std::string& defaultSceneYaml();
+
+// Every declared key with type, unit, default, range and help, one per line.
+std::string sceneSchemaHelp();
+
+}  // namespace capillary

@@ -1,0 +1,288 @@
+// The declared scene schema (see scene_schema.h and the layout in scene.h) and the checks
+// of single values against it.
+#include "capillary/core/scene_schema.h"
+
+#include "capillary/core/scene.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <limits>
+
+namespace capillary {
+namespace schema {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+const Range kAny{-kInf, kInf};
+const Range kPositive{0, kInf, /*loOpen=*/true};
+const Range kNonNegative{0, kInf};
+const Range kAtLeastOne{1, kInf};
+
+std::vector<Key> declare() {
+    using T = Type;
+    const bool req = true, opt = false;
+    auto k = [](std::string path, T type, std::string unit, bool required, std::string def,
+                Range range, std::string help) {
+        return Key{std::move(path), type,  std::move(unit), required,
+                   std::move(def),  range, /*choices=*/{},  std::move(help)};
+    };
+    // The initial motion of a fluid body, the same for every body shape.
+    auto motion = [&](const std::string& shape) {
+        return std::vector<Key>{
+            k(shape + ".velocity", T::Vec3, "m/s", opt, "[0, 0, 0]", kAny, "initial velocity"),
+            k(shape + ".angular_velocity", T::Vec3, "rad/s", opt, "[0, 0, 0]", kAny,
+              "initial angular velocity about the body's centre"),
+        };
+    };
+    std::vector<Key> v = {
+        k("domain", T::Map, "", req, "", kAny, "the simulation box, a grid of cubic cells"),
+        k("domain.min", T::Vec3, "m", req, "", kAny, "lower corner of the domain"),
+        k("domain.max", T::Vec3, "m", req, "", kAny, "upper corner; > domain.min on each axis"),
+        k("domain.dx", T::Number, "m", req, "", kPositive, "cell size"),
+        k("time", T::Map, "", opt, "", kAny, "simulated time span and output frame rate"),
+        k("time.end", T::Number, "s", opt, "1.0", kNonNegative, "simulated time of the last frame"),
+        k("time.fps", T::Number, "1/s", opt, "24", kPositive, "output frames per simulated second"),
+        k("gravity", T::Vec3, "m/s^2", opt, "[0, -9.81, 0]", kAny, "gravitational acceleration"),
+        k("fluid", T::Map, "", opt, "", kAny, "the liquid and where it starts"),
+        k("fluid.density", T::Number, "kg/m^3", opt, "1000", kPositive, "liquid density"),
+        k("fluid.bodies", T::List, "", opt, "", kAny,
+          "initial fluid regions; each element has one shape key: box | sphere"),
+        k("fluid.bodies[].box", T::Map, "", opt, "", kAny, "an axis-aligned box of liquid"),
+        k("fluid.bodies[].box.min", T::Vec3, "m", req, "", kAny, "lower corner"),
+        k("fluid.bodies[].box.max", T::Vec3, "m", req, "", kAny,
+          "upper corner; > min on each axis"),
+    };
+    auto add = [&](std::vector<Key> more) { v.insert(v.end(), more.begin(), more.end()); };
+    add(motion("fluid.bodies[].box"));
+    add({
+        k("fluid.bodies[].sphere", T::Map, "", opt, "", kAny, "a ball of liquid"),
+        k("fluid.bodies[].sphere.center", T::Vec3, "m", req, "", kAny, "centre"),
+        k("fluid.bodies[].sphere.radius", T::Number, "m", req, "", kPositive, "radius"),
+    });
+    add(motion("fluid.bodies[].sphere"));
+    add({
+        k("colliders", T::List, "", opt, "", kAny,
+          "static solids; each element has one shape key: box | sphere | half_space"),
+        k("colliders[].box", T::Map, "", opt, "", kAny, "a solid axis-aligned box"),
+        k("colliders[].box.min", T::Vec3, "m", req, "", kAny, "lower corner"),
+        k("colliders[].box.max", T::Vec3, "m", req, "", kAny, "upper corner; > min on each axis"),
+        k("colliders[].sphere", T::Map, "", opt, "", kAny, "a solid ball"),
+        k("colliders[].sphere.center", T::Vec3, "m", req, "", kAny, "centre"),
+        k("colliders[].sphere.radius", T::Number, "m", req, "", kPositive, "radius"),
+        k("colliders[].half_space", T::Map, "", opt, "", kAny,
+          "solid on the side the normal points away from"),
+        k("colliders[].half_space.point", T::Vec3, "m", req, "", kAny, "a point on the plane"),
+        k("colliders[].half_space.normal", T::Vec3, "", req, "", kAny,
+          "plane normal pointing into the air, non-zero (normalised on load)"),
+        k("solver", T::Map, "", opt, "", kAny, "numerical parameters"),
+        k("solver.transfer", T::Enum, "", opt, "apic", kAny, "particle/grid velocity transfer"),
+        k("solver.flip_ratio", T::Number, "", opt, "0.95", Range{0, 1},
+          "FLIP/PIC blend, 1 = pure FLIP (only with transfer: flip)"),
+        k("solver.cfl", T::Number, "cells", opt, "1.0", Range{0, 10, /*loOpen=*/true},
+          "voxels a particle may move per substep"),
+        k("solver.max_substeps", T::Integer, "1/frame", opt, "1000", kAtLeastOne,
+          "substeps per frame before the run fails"),
+        k("solver.particles_per_cell", T::Integer, "", opt, "8", kAtLeastOne,
+          "seeding density; within [min, max]_particles_per_cell"),
+        k("solver.min_particles_per_cell", T::Integer, "", opt, "3", kNonNegative,
+          "reseeding adds particles to fluid cells with fewer"),
+        k("solver.max_particles_per_cell", T::Integer, "", opt, "16", kAtLeastOne,
+          "reseeding removes particles from cells with more"),
+        k("solver.particle_radius", T::Number, "cells", opt, "1.0", kPositive,
+          "particle radius r of the fluid surface (Zhu-Bridson), in voxels"),
+        k("solver.particle_search_radius", T::Number, "cells", opt, "2.0", kPositive,
+          "kernel search radius R >= particle_radius, in voxels"),
+        k("solver.pressure_rtol", T::Number, "", opt, "1e-8", Range{0, 1, true, true},
+          "pressure KSP relative tolerance (-pressure_ksp_rtol overrides)"),
+        k("output", T::Map, "", opt, "", kAny, "what is written where"),
+        k("output.dir", T::String, "", opt, "out", kAny, "output directory (--out overrides)"),
+        k("output.every", T::Integer, "frames", opt, "1", kAtLeastOne, "write every n-th frame"),
+    });
+    for (Key& key : v)
+        if (key.path == "solver.transfer") key.choices = {"apic", "flip"};  // the one enum
+    return v;
+}
+
+bool isNonFiniteSpelling(std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+    return s.find("inf") != std::string::npos || s.find("nan") != std::string::npos;
+}
+
+// Whether `node` is a plain (unquoted) scalar; if not, says so in `problem`.
+bool plainScalar(const Key& key, const YAML::Node& node, std::string* problem) {
+    if (node.IsScalar() && node.Tag() != "!") return true;
+    *problem = fmt::format("expected {}, found {}", typeName(key.type), describe(node));
+    return false;
+}
+
+}  // namespace
+
+bool Range::contains(double v) const {
+    return (loOpen ? v > lo : v >= lo) && (hiOpen ? v < hi : v <= hi);
+}
+
+std::string Range::str() const {
+    if (std::isinf(lo) && std::isinf(hi)) return "any";
+    return fmt::format("{}{:g}, {:g}{}", loOpen || std::isinf(lo) ? '(' : '[', lo, hi,
+                       hiOpen || std::isinf(hi) ? ')' : ']');
+}
+
+std::string Key::name() const {
+    return path.substr(path.find_last_of(".") + 1);
+}
+
+const std::vector<Key>& keys() {
+    static const std::vector<Key> all = declare();
+    return all;
+}
+
+const Key* find(const std::string& path) {
+    for (const Key& k : keys())
+        if (k.path == path) return &k;
+    return nullptr;
+}
+
+std::vector<const Key*> children(const std::string& path) {
+    std::vector<const Key*> out;
+    const std::string prefix = path.empty() ? "" : path + ".";
+    for (const Key& k : keys()) {
+        if (k.path.compare(0, prefix.size(), prefix) != 0) continue;
+        const std::string rest = k.path.substr(prefix.size());
+        if (rest.find_first_of(".[") == std::string::npos) out.push_back(&k);
+    }
+    return out;
+}
+
+const char* typeName(Type t) {
+    switch (t) {
+        case Type::Number:
+            return "a number";
+        case Type::Integer:
+            return "an integer";
+        case Type::String:
+            return "a string";
+        case Type::Enum:
+            return "one of";
+        case Type::Vec3:
+            return "a vec3 [x, y, z] of 3 numbers";
+        case Type::List:
+            return "a list";
+        case Type::Map:
+            return "a map";
+    }
+    return "?";
+}
+
+std::string describe(const YAML::Node& node) {
+    if (!node.IsDefined() || node.IsNull()) return "null";
+    if (node.IsScalar())
+        return fmt::format("{}'{}'", node.Tag() == "!" ? "quoted string " : "", node.Scalar());
+    if (node.IsSequence()) return fmt::format("a sequence of {} entries", node.size());
+    return fmt::format("a map of {} keys", node.size());
+}
+
+std::string checkNumber(const Key& key, const YAML::Node& node, double* value) {
+    std::string problem;
+    if (!plainScalar(key, node, &problem)) return problem;
+    std::string s = node.Scalar();
+    if (!s.empty() && s[0] == '+') s.erase(0, 1);
+    double v = 0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec == std::errc() && end == s.data() + s.size() && std::isfinite(v)) {
+        if (!key.range.contains(v))
+            return fmt::format("expected a number in {} {}, found {}", key.range.str(), key.unit,
+                               node.Scalar());
+        *value = v;
+        return "";
+    }
+    if (isNonFiniteSpelling(s))
+        return fmt::format("expected a finite number, found {}", describe(node));
+    return fmt::format("expected a number, found {}", describe(node));
+}
+
+std::string checkInteger(const Key& key, const YAML::Node& node, long long* value) {
+    std::string problem;
+    if (!plainScalar(key, node, &problem)) return problem;
+    std::string s = node.Scalar();
+    if (!s.empty() && s[0] == '+') s.erase(0, 1);
+    long long v = 0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec != std::errc() || end != s.data() + s.size() || v > std::numeric_limits<int>::max() ||
+        v < std::numeric_limits<int>::min())
+        return fmt::format("expected an integer, found {}", describe(node));
+    if (!key.range.contains(double(v)))
+        return fmt::format("expected an integer in {}, found {}", key.range.str(), v);
+    *value = v;
+    return "";
+}
+
+std::string checkString(const Key& key, const YAML::Node& node) {
+    if (!node.IsScalar())
+        return fmt::format("expected {}, found {}",
+                           key.type == Type::Enum ? "a string" : typeName(key.type),
+                           describe(node));
+    if (key.choices.empty()) return "";
+    const std::string& s = node.Scalar();
+    if (std::find(key.choices.begin(), key.choices.end(), s) != key.choices.end()) return "";
+    const std::string guess = closest(s, key.choices);
+    return fmt::format("expected one of {}, found '{}'{}", fmt::join(key.choices, " | "), s,
+                       guess.empty() ? "" : fmt::format(" (did you mean '{}'?)", guess));
+}
+
+std::string closest(const std::string& word, const std::vector<std::string>& candidates) {
+    auto distance = [](const std::string& a, const std::string& b) {  // Levenshtein
+        std::vector<size_t> row(b.size() + 1);
+        for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+        for (size_t i = 1; i <= a.size(); ++i) {
+            size_t diag = row[0];
+            row[0] = i;
+            for (size_t j = 1; j <= b.size(); ++j) {
+                const size_t up = row[j];
+                row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1])});
+                diag = up;
+            }
+        }
+        return row[b.size()];
+    };
+    std::string best;
+    size_t bestDistance = std::max<size_t>(2, word.size() / 3) + 1;  // "small" edit distance
+    for (const std::string& c : candidates) {
+        const size_t d = distance(word, c);
+        if (d < bestDistance) best = c, bestDistance = d;
+    }
+    return best;
+}
+
+}  // namespace schema
+
+std::string sceneSchemaHelp() {
+    std::string out = fmt::format("# {:<37} {:<8} {:<8} {:<14} {:<22} {}\n", "key", "type", "unit",
+                                  "default", "range", "help");
+    for (const schema::Key& k : schema::keys()) {
+        static const char* const shortNames[] = {"number", "integer", "string", "enum",
+                                                 "vec3",   "list",    "map"};
+        const std::string def = k.required                     ? "required"
+                                : k.type == schema::Type::List ? "[]"
+                                : k.def.empty()                ? "-"
+                                                               : k.def;
+        std::string range = "-";
+        if (k.type == schema::Type::Number || k.type == schema::Type::Integer)
+            range = k.range.str();
+        if (k.type == schema::Type::Enum) range = fmt::format("{}", fmt::join(k.choices, "|"));
+        if (k.type == schema::Type::List) {
+            std::vector<std::string> shapes;
+            for (const schema::Key* c : schema::children(k.path + "[]"))
+                shapes.push_back(c->name());
+            range = fmt::format("{}", fmt::join(shapes, "|"));
+        }
+        out += fmt::format("{:<39} {:<8} {:<8} {:<14} {:<22} {}\n", k.path, shortNames[int(k.type)],
+                           k.unit.empty() ? "-" : k.unit, def, range, k.help);
+    }
+    return out;
+}
+
+}  // namespace capillary
