@@ -1,0 +1,193 @@
+"""Metrics of one Snapshot (readers.py) and of a time series — one code for both solvers.
+
+Frame.  A plane (point p0, unit normal n into the liquid side) is the wall, or for a
+free drop its symmetry plane.  A point x has height h = (x - p0).n above it and in-plane
+offset q = x - p0 - h n; r = |q - c| is its distance from the drop's axis through c (the
+case's axis for an axisymmetric mesh, else the liquid centroid projected on the plane).
+The interface becomes a profile r(h).
+
+1. Spherical cap fit.  A sphere of radius R centred on the axis at height hc:
+       r^2 + (h - hc)^2 = R^2   <=>   r^2 + h^2 = 2 hc h + k,   k = R^2 - hc^2,
+   linear least squares in (hc, k).  Then
+       cos(theta) = -hc / R,  base radius a = sqrt(R^2 - hc^2),  height H = R + hc.
+2. Near-wall slope.  Interface points within `band` (default 3 cells) of the contact
+   line in the (r, h) plane, in an optional azimuth sector; fit r = a0 + a1 h + a2 h^2.  On a cap r(h) = sqrt(R^2 - (h - hc)^2),
+   dr/dh(0) = hc / a = -cot(theta), so
+       theta_wall = atan2(1, -a1),  base radius a_wall = a0.
+   (Liquid on the small-r side; theta measured through the liquid.)
+3. Volume V = s * sum(f_i V_i) (s: 2 pi / sin(wedge angle) for a wedge, x2 per symmetry
+   plane), centroid x_c = sum(f_i V_i x_i) / sum(f_i V_i) with its component normal to
+   each symmetry plane ("mirror_normals") removed; height of the top H_top = max h.
+   A free drop meshed whole measures from the plane through x_c ("plane_through_centroid").
+4. Laplace pressure dp = <p> over cells with f > 0.999 within R_eq/2 of the centroid
+   minus <p> over cells with f < 0.001 farther than 1.5 R_eq; R_eq from V.
+5. Rise in a slot: mean column height above the column's base y0 (the reservoir's level)
+       h_mean = sum_{cells in column, y > y0} f_i V_i / A      (A the column's cross-section);
+   Jurin's law predicts h_mean exactly in 2-D.  Meniscus heights are above y0 too.
+6. Period of a signal s(t): the zero crossings of s - mean(s) (linear interpolation);
+   period = 2 * mean spacing of consecutive crossings.
+"""
+import math
+
+import numpy as np
+
+
+def _unit(v):
+    v = np.asarray(v, dtype=float)
+    return v / np.linalg.norm(v)
+
+
+def volume_and_centroid(snap, volume_scale=1.0, wall=None):
+    """wall = (p0, n, dx): count only the part of each cell above the wall plane,
+    clamp(1/2 + h/dx, 0, 1) (a level set continues into the solid; a mesh ends at it)."""
+    w = snap.fraction * snap.volumes
+    if wall is not None:
+        p0, n, dx = wall
+        w = w * np.clip(0.5 + ((snap.centres - p0) @ n) / dx, 0.0, 1.0)
+    total = w.sum()
+    centroid = (w[:, None] * snap.centres).sum(0) / total if total > 0 else np.full(3, np.nan)
+    return float(total * volume_scale), centroid
+
+
+def profile(points, wall_point, wall_normal, axis_foot):
+    """(r, h, q) of interface points: distance from the axis, height above the plane, offset."""
+    n = _unit(wall_normal)
+    rel = np.asarray(points) - np.asarray(wall_point, dtype=float)
+    h = rel @ n
+    q = rel - h[:, None] * n - (np.asarray(axis_foot, dtype=float) - np.asarray(wall_point, dtype=float))
+    q = q - (q @ n)[:, None] * n
+    return np.linalg.norm(q, axis=1), h, q
+
+
+def cap_fit(r, h, h_min=0.0):
+    """Step 1. Returns dict(theta_cap [deg], R, hc, base_cap, height_cap) or NaNs."""
+    sel = h >= h_min
+    if sel.sum() < 3:
+        return dict(theta_cap=math.nan, R=math.nan, hc=math.nan, base_cap=math.nan, height_cap=math.nan)
+    A = np.column_stack([2 * h[sel], np.ones(sel.sum())])
+    b = r[sel] ** 2 + h[sel] ** 2
+    (hc, k), *_ = np.linalg.lstsq(A, b, rcond=None)
+    R = math.sqrt(max(k + hc * hc, 0.0))
+    theta = math.degrees(math.acos(max(-1.0, min(1.0, -hc / R)))) if R > 0 else math.nan
+    return dict(theta_cap=theta, R=R, hc=float(hc), base_cap=math.sqrt(max(R * R - hc * hc, 0.0)),
+                height_cap=R + hc)
+
+
+def near_wall_angle(r, h, band, sector=None):
+    """Step 2. sector: boolean mask of points to use (e.g. one azimuth range). -> (theta, a0).
+
+    The points used lie within `band` of the contact line, measured in the (r, h) plane
+    (so a flat, small-angle cap is not fitted over its whole height): a first pass takes
+    the contact line at the median r of the points with h < band/4."""
+    sel = (h >= 0) & np.isfinite(r)
+    if sector is not None:
+        sel &= sector
+    foot = sel & (h <= 0.25 * band)
+    if foot.sum() < 1:
+        return math.nan, math.nan
+    a_est = float(np.median(r[foot]))
+    sel &= np.hypot(r - a_est, h) <= band
+    if sel.sum() < 3 or np.ptp(h[sel]) < 1e-3 * band:
+        return math.nan, math.nan
+    deg = 2 if sel.sum() >= 6 and np.unique(np.round(h[sel] / band, 3)).size >= 4 else 1
+    coeffs = np.polyfit(h[sel], r[sel], deg)          # highest power first
+    a1, a0 = coeffs[-2], coeffs[-1]
+    return math.degrees(math.atan2(1.0, -a1)), float(a0)
+
+
+def drop_metrics(snap, geom, side):
+    """Steps 1-3 (and 4 when pressure is there) for a drop on a wall or a free drop."""
+    g = {**geom, **geom.get(side, {})}
+    n = _unit(g["wall_normal"])
+    p0 = np.asarray(g["wall_point"], dtype=float)
+    dx = g["dx"]
+    on_wall = not g.get("plane_through_centroid")   # a free drop meshed whole has no wall
+    V, c = volume_and_centroid(snap, g.get("volume_scale", 1.0), (p0, n, dx) if on_wall else None)
+    for m in g.get("mirror_normals", []):           # half/quarter meshes: the full drop's centroid
+        m = _unit(m)
+        c = c - ((c - p0) @ m) * m
+    if g.get("plane_through_centroid"):             # a free drop: its own mid-plane
+        p0 = c.copy()
+    if g.get("axisymmetric"):
+        foot = np.asarray(g["axis_point"], dtype=float)
+    else:
+        foot = c - ((c - p0) @ n) * n
+    r, h, q = profile(snap.points, p0, n, foot)
+    above = h >= -1e-9 * dx                          # the interface continued into a solid is not
+    r, h, q = r[above], h[above], q[above]           # interface
+    out = dict(time=snap.time, volume=V, centroid=[float(v) for v in c],
+               centroid_height=float((c - p0) @ n),
+               height=float(h.max()) if h.size else math.nan,
+               max_radius=float(r.max()) if r.size else math.nan)
+    out.update(cap_fit(r, h, h_min=g.get("cap_fit_min_height_cells", 0.0) * dx))
+    band = g.get("near_wall_band_cells", 3.0) * dx
+    out["theta_wall"], out["base_wall"] = near_wall_angle(r, h, band)
+    if "downhill" in g and r.size:                   # inclined plate: front and back of the drop
+        d = _unit(g["downhill"])
+        cosang = (q @ d) / np.maximum(r, 1e-300)
+        half = math.cos(math.radians(g.get("sector_half_degrees", 30.0)))
+        out["theta_front"], out["front_wall"] = near_wall_angle(r, h, band, cosang >= half)
+        out["theta_back"], out["back_wall"] = near_wall_angle(r, h, band, cosang <= -half)
+        out["downhill_position"] = float((c - p0) @ d)
+    if snap.speed is not None:
+        out["max_speed"] = float(snap.speed.max())
+    if snap.pressure is not None:
+        out["laplace_pressure"] = laplace_pressure(snap, c, V)
+    return out
+
+
+def laplace_pressure(snap, centroid, volume):
+    """Step 4."""
+    R_eq = (3.0 * volume / (4.0 * math.pi)) ** (1.0 / 3.0)
+    d = np.linalg.norm(snap.centres - centroid, axis=1)
+    inside = (snap.fraction > 0.999) & (d < 0.5 * R_eq)
+    outside = (snap.fraction < 0.001) & (d > 1.5 * R_eq)
+    if not inside.any() or not outside.any():
+        return math.nan
+    return float(snap.pressure[inside].mean() - snap.pressure[outside].mean())
+
+
+def rise_metrics(snap, geom, side):
+    """Step 5, plus the meniscus's centre and wall heights and the near-wall angle."""
+    g = {**geom, **geom.get(side, {})}
+    lo = np.asarray(g["column_min"], dtype=float)
+    hi = np.asarray(g["column_max"], dtype=float)
+    inside = np.all((snap.centres >= lo) & (snap.centres <= hi), axis=1)
+    area = (hi[0] - lo[0]) * (hi[2] - lo[2])
+    out = dict(time=snap.time,
+               mean_height=float((snap.fraction * snap.volumes)[inside].sum() / area))
+    x0, x1 = lo[0], hi[0]
+    P = snap.points
+    P = P[(P[:, 0] >= x0) & (P[:, 0] <= x1) & (P[:, 1] >= lo[1])] if P.size else P
+    if P.size:
+        dx = g["dx"]
+        wall_dist = np.minimum(P[:, 0] - x0, x1 - P[:, 0])
+        centre = wall_dist >= (x1 - x0) / 2 - dx
+        out["meniscus_centre_height"] = float(P[centre, 1].mean() - lo[1]) if centre.any() else math.nan
+        at_wall = wall_dist <= 0.5 * dx
+        out["contact_line_height"] = float(P[at_wall, 1].mean() - lo[1]) if at_wall.any() else math.nan
+        # the plates as walls: h = distance from the plate, r = y (liquid below)
+        out["theta_wall"], _ = near_wall_angle(P[:, 1], wall_dist, g.get("near_wall_band_cells", 3.0) * dx)
+    if snap.speed is not None:
+        out["max_speed"] = float(snap.speed.max())
+    return out
+
+
+def period(t, s, skip=0.0):
+    """Step 6 on samples after time `skip`. -> (period, number of crossings)."""
+    t = np.asarray(t, dtype=float)
+    s = np.asarray(s, dtype=float)
+    keep = (t >= skip) & np.isfinite(s)
+    t, s = t[keep], s[keep]
+    if t.size < 4:
+        return math.nan, 0
+    s = s - s.mean()
+    idx = np.nonzero(np.sign(s[:-1]) * np.sign(s[1:]) < 0)[0]
+    crossings = t[idx] - s[idx] * (t[idx + 1] - t[idx]) / (s[idx + 1] - s[idx])
+    if crossings.size < 3:
+        return math.nan, int(crossings.size)
+    return float(2.0 * np.diff(crossings).mean()), int(crossings.size)
+
+
+def snapshot_metrics(kind, snap, geom, side):
+    return rise_metrics(snap, geom, side) if kind == "rise" else drop_metrics(snap, geom, side)
