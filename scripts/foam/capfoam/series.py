@@ -8,7 +8,8 @@ The summary takes the last sample of each metric ("final"), the extrema that mat
 (overshoot of a rise, largest spurious speed), the time at which a rise first comes
 within 1 % of its final value, the oscillation period (metrics.period of the top
 height) and the sliding speed (slope of a line fitted to the downhill centroid position
-over the last half of the run).
+over the last half of the run); for drops also the mean over the last quarter of the run
+(a drop that still rocks about its equilibrium).
 """
 import json
 import math
@@ -58,6 +59,13 @@ def summarise(case, series):
         if np.isfinite(lp).any():
             half = t >= 0.5 * t[-1]
             out["laplace_pressure_mean_2nd_half"] = float(np.nanmean(lp[half]))
+    if case.kind == "drop":              # a drop that still rocks: its mean over the last quarter
+        late = t >= 0.75 * t[-1]
+        out["mean_last_quarter"] = {k: float(np.nanmean(column(series, k)[late]))
+                                    for k in ("theta_cap", "theta_wall", "base_cap", "base_wall",
+                                              "height", "centroid_height", "theta_front", "theta_back")
+                                    if k in series[-1]}
+        out["mean_last_quarter"]["from_time"] = float(t[late][0])
     if "downhill_position" in series[-1]:
         x = column(series, "downhill_position")
         half = t >= 0.5 * t[-1]

@@ -1,0 +1,49 @@
+# OpenFOAM interFoam cross-check (issue 5): a smoke run of every case — blockMesh,
+# checkMesh and 5 interFoam time steps on a clean copy under this build tree — plus the
+# metric code's tests against analytic spherical caps.  Label: openfoam.
+#   ctest -L openfoam            (about half a minute in all on 2 cores)
+# Needs Debian's openfoam (interFoam on PATH), python3-vtk9, python3-openvdb, numpy.
+find_program(CAPILLARY_INTERFOAM interFoam)
+set(CAPFOAM_PYTHON /usr/bin/python3)
+if(NOT CAPILLARY_INTERFOAM)
+  message(STATUS "interFoam not found: OpenFOAM cross-check tests are not registered")
+  return()
+endif()
+
+set(capfoam_work ${CMAKE_CURRENT_BINARY_DIR}/work)
+set(capfoam_env "WM_PROJECT_DIR=/usr/share/openfoam;FOAM_ETC=/usr/share/openfoam/etc;CAPFOAM_TEST_WORK=${capfoam_work}/metrics")
+
+# CASE[:VARIANT] — every case's default variant, and each variant that switches the
+# contact-angle model (the angle variants only change a number).
+set(capfoam_smoke
+  capillary-rise capillary-rise:dynamic
+  sessile-drop sessile-drop:theta60-dynamic
+  static-drop oscillating-drop
+  inclined-drop inclined-drop:dynamic)
+foreach(spec IN LISTS capfoam_smoke)
+  string(REPLACE ":" ";" parts ${spec})
+  list(GET parts 0 case)
+  set(args ${case})
+  set(name ${case})
+  list(LENGTH parts n)
+  if(n GREATER 1)
+    list(GET parts 1 variant)
+    list(APPEND args --variant ${variant})
+    set(name ${case}-${variant})
+  endif()
+  add_test(NAME openfoam_${name}_smoke
+    COMMAND ${CAPFOAM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/smoke_case.py ${args} --work ${capfoam_work}/smoke)
+  set_tests_properties(openfoam_${name}_smoke PROPERTIES LABELS openfoam TIMEOUT 120
+    ENVIRONMENT "${capfoam_env}")
+endforeach()
+
+# decomposePar + mpiexec -np 2 + reconstructPar on one case.
+add_test(NAME openfoam_sessile-drop_smoke_np2
+  COMMAND ${CAPFOAM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/smoke_case.py sessile-drop --np 2 --work ${capfoam_work}/smoke-np2)
+set_tests_properties(openfoam_sessile-drop_smoke_np2 PROPERTIES LABELS openfoam TIMEOUT 120
+  PROCESSORS 2 ENVIRONMENT "${capfoam_env}")
+
+add_test(NAME openfoam_metrics
+  COMMAND ${CAPFOAM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_metrics.py -v)
+set_tests_properties(openfoam_metrics PROPERTIES LABELS openfoam TIMEOUT 120
+  ENVIRONMENT "${capfoam_env}")

@@ -1,0 +1,97 @@
+#!/usr/bin/python3
+"""The metric code (scripts/foam/capfoam/metrics.py) against analytic spherical caps.
+
+For theta in {30, 60, 90, 120} deg and base radius a = 1 mm, a cap is written
+  (a) as capillary output: a .vdb file with the level set `surface` (dx = 100 um), and
+  (b) as OpenFOAM output: the sessile-drop wedge mesh (dx = 40 um) with exact alpha,
+and read back by the same readers the comparison uses.  Tolerances:
+  spherical-cap angle +-1 deg; near-wall angle +-1.5 deg; base radius (cap fit and near
+  wall) and height +-1 %; volume +-5 % (level set: voxel fractions from the distance)
+  and +-0.5 % (OpenFOAM: exact fractions).
+Also: the period detector and the analytic formulas on known inputs.
+
+  /usr/bin/python3 tests/openfoam/test_metrics.py [-v]     (work files in $CAPFOAM_TEST_WORK or a temp dir)
+"""
+import math
+import os
+import pathlib
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "scripts" / "foam"))
+from capfoam import analytic, metrics, readers, synthetic  # noqa: E402
+from capfoam.cases import Case  # noqa: E402
+
+ANGLES = (30, 60, 90, 120)
+A = 1e-3
+
+
+def work_dir():
+    base = os.environ.get("CAPFOAM_TEST_WORK")
+    if base:
+        pathlib.Path(base).mkdir(parents=True, exist_ok=True)
+    return pathlib.Path(tempfile.mkdtemp(prefix="capfoam-metrics-", dir=base))
+
+
+class CapChecks:
+    volume_tol = 0.05
+
+    def check(self, m, theta):
+        R, hc = synthetic.cap_sphere(theta, A)
+        c = math.cos(math.radians(theta))
+        volume = math.pi * R ** 3 * (2 + c) * (1 - c) ** 2 / 3
+        self.assertAlmostEqual(m["theta_cap"], theta, delta=1.0)
+        self.assertAlmostEqual(m["theta_wall"], theta, delta=1.5)
+        self.assertAlmostEqual(m["base_cap"] / A, 1.0, delta=0.01)
+        self.assertAlmostEqual(m["base_wall"] / A, 1.0, delta=0.01)
+        self.assertAlmostEqual(m["height"] / (R + hc), 1.0, delta=0.01)
+        self.assertAlmostEqual(m["volume"] / volume, 1.0, delta=self.volume_tol)
+
+
+class VdbCaps(CapChecks, unittest.TestCase):
+    def test_caps(self):
+        work = work_dir()
+        geom = {"wall_point": [0, 0, 0], "wall_normal": [0, 1, 0], "near_wall_band": 3e-4,
+                "capillary": {"dx": 1e-4}}
+        for theta in ANGLES:
+            with self.subTest(theta=theta):
+                path = synthetic.write_vdb_cap(work / f"cap{theta}.vdb", theta, A, dx=1e-4)
+                m = metrics.drop_metrics(readers.read_vdb(path, 0.0), geom, "capillary")
+                self.check(m, theta)
+
+
+class FoamCaps(CapChecks, unittest.TestCase):
+    volume_tol = 0.005
+
+    def test_caps(self):
+        work = work_dir()
+        case = Case("sessile-drop", "theta60")
+        for theta in ANGLES:
+            with self.subTest(theta=theta):
+                d = synthetic.write_foam_cap(case, work / f"theta{theta}", theta, A)
+                snap = readers.read_openfoam(d, [0.0])[0]
+                self.check(metrics.drop_metrics(snap, case.geometry, "openfoam"), theta)
+
+
+class Series(unittest.TestCase):
+    def test_period_of_damped_cosine(self):
+        t = np.linspace(0, 0.035, 176)
+        s = 1e-3 + 5e-5 * np.exp(-t / 0.05) * np.cos(2 * math.pi * t / 8.28e-3)
+        T, n = metrics.period(t, s)
+        self.assertGreaterEqual(n, 6)
+        self.assertAlmostEqual(T, 8.28e-3, delta=0.02 * 8.28e-3)
+
+    def test_analytic(self):
+        self.assertAlmostEqual(analytic.jurin_height(0.0707106, 45, 1000, 10, 1e-3), 0.01, delta=1e-6)
+        cap = analytic.cap_from_volume(2 / 3 * math.pi * 1e-9, 90)       # hemisphere stays one
+        self.assertAlmostEqual(cap["R"], 1e-3, delta=1e-9)
+        self.assertAlmostEqual(cap["centroid_height"], 3e-3 / 8, delta=1e-7)
+        self.assertAlmostEqual(analytic.rayleigh_period(0.072, 1e-3, 1000, 1.0), 8.28e-3, delta=0.01e-3)
+
+
+if __name__ == "__main__":
+    unittest.main()
