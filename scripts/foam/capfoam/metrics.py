@@ -192,3 +192,34 @@ def period(t, s, skip=0.0):
 
 def snapshot_metrics(kind, snap, geom, side):
     return rise_metrics(snap, geom, side) if kind == "rise" else drop_metrics(snap, geom, side)
+
+
+def shape_profile(kind, snap, geom, side, max_points=3000):
+    """The interface as 2-D points for shape plots: (r, h) of a drop (as steps 1-2 see it),
+    (x, y - y0) of a meniscus."""
+    g = {**geom, **geom.get(side, {})}
+    if kind == "rise":
+        lo = np.asarray(g["column_min"], dtype=float)
+        hi = np.asarray(g["column_max"], dtype=float)
+        P = snap.points
+        P = P[(P[:, 0] >= lo[0]) & (P[:, 0] <= hi[0]) & (P[:, 1] >= lo[1])]
+        u, v = P[:, 0] - lo[0], P[:, 1] - lo[1]
+    else:
+        n = _unit(g["wall_normal"])
+        p0 = np.asarray(g["wall_point"], dtype=float)
+        V, c = volume_and_centroid(snap, g.get("volume_scale", 1.0))
+        for m in g.get("mirror_normals", []):
+            m = _unit(m)
+            c = c - ((c - p0) @ m) * m
+        if g.get("plane_through_centroid"):
+            p0 = c.copy()
+        foot = np.asarray(g["axis_point"], dtype=float) if g.get("axisymmetric") else c - ((c - p0) @ n) * n
+        u, v, q = profile(snap.points, p0, n, foot)
+        if "downhill" in g:                          # signed: downhill side positive
+            u = np.sign(q @ _unit(g["downhill"])) * u
+        keep = v >= 0
+        u, v = u[keep], v[keep]
+    if u.size > max_points:
+        idx = np.linspace(0, u.size - 1, max_points).astype(int)
+        u, v = u[idx], v[idx]
+    return [float(x) for x in u], [float(x) for x in v]

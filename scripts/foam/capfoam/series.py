@@ -8,8 +8,9 @@ The summary takes the last sample of each metric ("final"), the extrema that mat
 (overshoot of a rise, largest spurious speed), the time at which a rise first comes
 within 1 % of its final value, the oscillation period (metrics.period of the top
 height) and the sliding speed (slope of a line fitted to the downhill centroid position
-over the last half of the run); for drops also the mean over the last quarter of the run
-(a drop that still rocks about its equilibrium).
+over the last half of the run); for drops also the time mean over whole periods of the
+height's oscillation in the second half (a drop that still rocks about its equilibrium:
+"mean_last_quarter" names it for the table; from_time/to_time say which span).
 """
 import json
 import math
@@ -19,18 +20,50 @@ import numpy as np
 from . import analytic, metrics, readers
 
 
+class Series(list):
+    """Rows of metrics (one per time) plus `profile`, the interface of the last time as
+    2-D points (metrics.shape_profile), for shape plots."""
+    profile = None
+
+
+def _series(case, snaps, side):
+    rows = Series(metrics.snapshot_metrics(case.kind, s, case.geometry, side) for s in snaps)
+    if snaps:
+        u, v = metrics.shape_profile(case.kind, snaps[-1], case.geometry, side)
+        rows.profile = {"time": snaps[-1].time, "u": u, "v": v}
+    return rows
+
+
 def openfoam_series(case, foam_dir, times=None):
-    snaps = readers.read_openfoam(foam_dir, times)
-    return [metrics.snapshot_metrics(case.kind, s, case.geometry, "openfoam") for s in snaps]
+    return _series(case, readers.read_openfoam(foam_dir, times), "openfoam")
 
 
 def capillary_series(case, out_dir, fps):
-    snaps = readers.read_capillary(out_dir, fps)
-    return [metrics.snapshot_metrics(case.kind, s, case.geometry, "capillary") for s in snaps]
+    return _series(case, readers.read_capillary(out_dir, fps), "capillary")
 
 
 def column(series, key):
     return np.array([row.get(key, math.nan) for row in series], dtype=float)
+
+
+def whole_periods(t, s):
+    """(t0, t1) spanning whole oscillation periods of s in the second half of the run
+    (between zero crossings of s - mean an even number of half-periods apart), or the
+    last quarter when s does not oscillate there."""
+    half = t >= 0.5 * t[-1]
+    th, sh = t[half], s[half] - np.nanmean(s[half])
+    idx = np.nonzero(np.sign(sh[:-1]) * np.sign(sh[1:]) < 0)[0]
+    if idx.size >= 3:
+        k = idx.size - 1 if (idx.size - 1) % 2 == 0 else idx.size - 2
+        return float(th[idx[-1 - k]]), float(th[idx[-1]])
+    return float(0.75 * t[-1]), float(t[-1])
+
+
+def _time_mean(t, v):
+    ok = np.isfinite(v)
+    if ok.sum() < 2:
+        return float(np.nanmean(v)) if ok.any() else math.nan
+    return float(np.trapz(v[ok], t[ok]) / (t[ok][-1] - t[ok][0]))
 
 
 def summarise(case, series):
@@ -59,13 +92,13 @@ def summarise(case, series):
         if np.isfinite(lp).any():
             half = t >= 0.5 * t[-1]
             out["laplace_pressure_mean_2nd_half"] = float(np.nanmean(lp[half]))
-    if case.kind == "drop":              # a drop that still rocks: its mean over the last quarter
-        late = t >= 0.75 * t[-1]
-        out["mean_last_quarter"] = {k: float(np.nanmean(column(series, k)[late]))
-                                    for k in ("theta_cap", "theta_wall", "base_cap", "base_wall",
-                                              "height", "centroid_height", "theta_front", "theta_back")
-                                    if k in series[-1]}
-        out["mean_last_quarter"]["from_time"] = float(t[late][0])
+    if case.kind == "drop":              # a drop that still rocks about its equilibrium
+        keys = [k for k in ("theta_cap", "theta_wall", "base_cap", "base_wall", "height",
+                            "centroid_height", "theta_front", "theta_back") if k in series[-1]]
+        t0, t1 = whole_periods(t, column(series, "height"))
+        late = (t >= t0) & (t <= t1)
+        out["mean_last_quarter"] = {k: _time_mean(t[late], column(series, k)[late]) for k in keys}
+        out["mean_last_quarter"].update(from_time=float(t0), to_time=float(t1))
     if "downhill_position" in series[-1]:
         x = column(series, "downhill_position")
         half = t >= 0.5 * t[-1]
@@ -78,7 +111,8 @@ def summarise(case, series):
 def write_metrics(case, series, path, wall_seconds=None, side="openfoam", note=None):
     doc = {"case": case.name, "variant": case.variant, "side": side,
            "wall_seconds": wall_seconds, "analytic": analytic.expected(case),
-           "summary": summarise(case, series), "series": series}
+           "summary": summarise(case, series), "series": list(series),
+           "final_profile": getattr(series, "profile", None)}
     if note:
         doc["note"] = note
     path.write_text(json.dumps(doc, indent=1, default=float) + "\n")
