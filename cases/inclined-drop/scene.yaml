@@ -6,8 +6,8 @@
 # As on the OpenFOAM side the plate stays horizontal (y = 0) and gravity is turned:
 # g = 9.81 (sin 30, -cos 30, 0), downhill is +x.  The drop body is a sphere centred on
 # the plate; the half inside the collider is not fluid.
-domain: {min: [-0.0016, -0.0003, -0.0016], max: [0.0046, 0.0016, 0.0016], dx: 1.0e-4}
-time: {end: 0.1, fps: 250}
+domain: {min: [-0.0016, -0.0003, -0.0016], max: [0.0086, 0.0016, 0.0016], dx: 1.0e-4}
+time: {end: 0.06, fps: 250}
 gravity: [4.905, -8.4957, 0]
 fluid:
   density: 1000
@@ -15,5 +15,5 @@ fluid:
   bodies:
     - sphere: {center: [0, 0, 0], radius: 0.001}
 colliders:
-  - box: {min: [-0.002, -0.001, -0.002], max: [0.005, 0.0, 0.002], contact_angle: 60}  # the plate y <= 0
+  - box: {min: [-0.002, -0.001, -0.002], max: [0.009, 0.0, 0.002], contact_angle: 60}  # the plate y <= 0
 output: {every: 1}

@@ -61,6 +61,8 @@ def main():
     ap.add_argument("--work", default=str(default_work_root()))
     ap.add_argument("--report", help="report folder (default WORK/report)")
     ap.add_argument("--run", action="store_true", help="run both sides first")
+    ap.add_argument("--reference", action="store_true",
+                    help="print the OpenFOAM reference tables (Markdown) instead of writing the report")
     args = ap.parse_args()
     if args.all:
         runs = [(n, v) for n in case_names() for v in (Case(n).variants() or [None])]
@@ -83,6 +85,12 @@ def main():
             continue                                     # --all: only what has been run
         entries.append({"case": case, "openfoam": foam, "openfoam_status": why_foam,
                         "capillary": cap, "capillary_status": why_cap})
+    if args.reference:
+        from capfoam.report import reference_table
+        for e in entries:
+            if e["openfoam"]:
+                print(f"### {e['case'].label}\n\n{reference_table(e)}\n")
+        return 0
     from capfoam.report import write_report
     notes = ["Values are the last written time unless the row says otherwise; "
              "percentages are differences from the analytic answer.  "

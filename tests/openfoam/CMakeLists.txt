@@ -34,8 +34,15 @@ foreach(spec IN LISTS capfoam_smoke)
   add_test(NAME openfoam_${name}_smoke
     COMMAND ${CAPFOAM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/smoke_case.py ${args} --work ${capfoam_work}/smoke)
   set_tests_properties(openfoam_${name}_smoke PROPERTIES LABELS openfoam TIMEOUT 120
-    ENVIRONMENT "${capfoam_env}")
+    ENVIRONMENT "${capfoam_env}" FIXTURES_SETUP openfoam_${name}_smoke_run)
 endforeach()
+
+# run_capillary.py + compare.py on the static-drop smoke run: the report is written with
+# capillary's side present or marked missing (today: "cannot run case ... yet").
+add_test(NAME openfoam_compare_smoke
+  COMMAND ${CAPFOAM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_smoke.py static-drop --work ${capfoam_work}/smoke)
+set_tests_properties(openfoam_compare_smoke PROPERTIES LABELS openfoam TIMEOUT 120
+  ENVIRONMENT "${capfoam_env}" FIXTURES_REQUIRED openfoam_static-drop_smoke_run)
 
 # decomposePar + mpiexec -np 2 + reconstructPar on one case.
 add_test(NAME openfoam_sessile-drop_smoke_np2

@@ -16,6 +16,12 @@ The interface becomes a profile r(h).
    dr/dh(0) = hc / a = -cot(theta), so
        theta_wall = atan2(1, -a1),  base radius a_wall = a0.
    (Liquid on the small-r side; theta measured through the liquid.)
+   Also the mean h of the points within 1.5 cells of the axis (axis_height: a free drop's
+   polar radius) and the mean r of those within 1.5 cells of the plane (plane_radius: the
+   equatorial radius), and deformation = axis_height - plane_radius.  For a free drop
+   the l = 2 amplitude: least squares rho = a0 + a2 P2(cos phi) over the interface in
+   polar coordinates about the frame's centre (rho^2 = r^2 + h^2, cos phi = h / rho),
+   p2_amplitude = a2 / a0 (= epsilon of r = R (1 + epsilon P2)).
 3. Volume V = s * sum(f_i V_i) (s: 2 pi / sin(wedge angle) for a wedge, x2 per symmetry
    plane), centroid x_c = sum(f_i V_i x_i) / sum(f_i V_i) with its component normal to
    each symmetry plane ("mirror_normals") removed; height of the top H_top = max h.
@@ -26,7 +32,8 @@ The interface becomes a profile r(h).
        h_mean = sum_{cells in column, y > y0} f_i V_i / A      (A the column's cross-section);
    Jurin's law predicts h_mean exactly in 2-D.  Meniscus heights are above y0 too.
 6. Period of a signal s(t): the zero crossings of s - mean(s) (linear interpolation);
-   period = 2 * mean spacing of consecutive crossings.
+   period = 2 * mean spacing of consecutive crossings.  6b: the period of the best
+   least-squares sinusoid (robust to noise and to an offset mean).
 """
 import math
 
@@ -123,6 +130,17 @@ def drop_metrics(snap, geom, side):
     out.update(cap_fit(r, h, h_min=g.get("cap_fit_min_height_cells", 0.0) * dx))
     band = g.get("near_wall_band") or 3.0 * dx
     out["theta_wall"], out["base_wall"] = near_wall_angle(r, h, band)
+    if r.size:                                       # where the profile meets the axis and the plane
+        on_axis, on_plane = r <= 1.5 * dx, h <= 1.5 * dx
+        out["axis_height"] = float(h[on_axis].mean()) if on_axis.any() else math.nan
+        out["plane_radius"] = float(r[on_plane].mean()) if on_plane.any() else math.nan
+        out["deformation"] = out["axis_height"] - out["plane_radius"]
+    if r.size >= 3:                                  # Legendre fit about the frame's centre
+        rho = np.hypot(r, h)
+        mu = h / np.maximum(rho, 1e-300)
+        A = np.column_stack([np.ones_like(rho), 0.5 * (3 * mu * mu - 1)])
+        (a0, a2), *_ = np.linalg.lstsq(A, rho, rcond=None)
+        out["p2_amplitude"] = float(a2 / a0)
     if "downhill" in g and r.size:                   # inclined plate: front and back of the drop
         d = _unit(g["downhill"])
         cosang = (q @ d) / np.maximum(r, 1e-300)
@@ -188,6 +206,28 @@ def period(t, s, skip=0.0):
     if crossings.size < 3:
         return math.nan, int(crossings.size)
     return float(2.0 * np.diff(crossings).mean()), int(crossings.size)
+
+
+def period_fit(t, s, skip=0.0, n_omega=4000):
+    """Step 6b: the period of the sinusoid that best fits s(t) in least squares,
+    s ~ m + A cos(w t) + B sin(w t), scanning w over 1.5 ... N/2 cycles of the span —
+    robust where zero crossings are not (a noisy or offset signal). -> period or NaN."""
+    t = np.asarray(t, dtype=float)
+    s = np.asarray(s, dtype=float)
+    keep = (t >= skip) & np.isfinite(s)
+    t, s = t[keep], s[keep]
+    if t.size < 8:
+        return math.nan
+    span = t[-1] - t[0]
+    omegas = 2 * math.pi * np.linspace(1.5 / span, 0.5 * t.size / span, n_omega)
+    best, best_res = math.nan, math.inf
+    for w in omegas:
+        A = np.column_stack([np.ones_like(t), np.cos(w * t), np.sin(w * t)])
+        _, res, *_ = np.linalg.lstsq(A, s, rcond=None)
+        r = float(res[0]) if res.size else math.inf
+        if r < best_res:
+            best, best_res = w, r
+    return 2 * math.pi / best
 
 
 def snapshot_metrics(kind, snap, geom, side):

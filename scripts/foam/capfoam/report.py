@@ -41,7 +41,8 @@ TABLE = {
         ("volume", "mm^3", 1e9, ("final", "volume"), "volume"),
         ("front (downhill) angle", "deg", 1, ("final", "theta_front"), None),
         ("back (uphill) angle", "deg", 1, ("final", "theta_back"), None),
-        ("sliding speed (2nd half)", "mm/s", 1e3, ("summary", "sliding_speed"), None),
+        ("sliding speed (last fifth of the run)", "mm/s", 1e3, ("summary", "sliding_speed"), None),
+        ("sliding acceleration (2nd half)", "m/s^2", 1, ("summary", "sliding_acceleration"), None),
         ("distance slid", "mm", 1e3, ("summary", "slide_distance"), None),
     ],
     "sphere": [
@@ -50,7 +51,9 @@ TABLE = {
         ("radius, sphere fit", "mm", 1e3, ("final", "R"), "R"),
         ("volume", "mm^3", 1e9, ("final", "volume"), "volume"),
         ("largest speed (spurious current)", "m/s", 1, ("summary", "max_speed_overall"), None),
-        ("period of the top height", "ms", 1e3, ("summary", "period"), "period"),
+        ("largest l = 2 amplitude |a2/a0|", "", 1, ("summary", "max_abs_p2_amplitude"), None),
+        ("period of the l = 2 amplitude (sinusoid fit)", "ms", 1e3, ("summary", "period"), "period"),
+        ("period of the l = 2 amplitude (zero crossings)", "ms", 1e3, ("summary", "period_zero_crossings"), "period"),
     ],
 }
 
@@ -59,7 +62,8 @@ PLOTS = {
     "drop": [("theta_cap", "angle, cap fit [deg]", 1), ("theta_wall", "angle, near-wall [deg]", 1),
              ("base_cap", "base radius [mm]", 1e3), ("height", "height [mm]", 1e3),
              ("downhill_position", "centroid downhill [mm]", 1e3)],
-    "sphere": [("laplace_pressure", "Laplace pressure [Pa]", 1), ("height", "top height [mm]", 1e3),
+    "sphere": [("laplace_pressure", "Laplace pressure [Pa]", 1),
+               ("p2_amplitude", "l = 2 amplitude a2/a0", 1),
                ("max_speed", "largest speed [m/s]", 1)],
 }
 
@@ -98,7 +102,7 @@ def table(entry):
         if not (np.isfinite(vf) or np.isfinite(vc)):
             continue
         ref = ana.get(akey) if akey else None
-        lines.append(f"| {label} [{unit}] | {_fmt(ref, scale) if ref is not None else ''} | "
+        lines.append(f"| {label}{f' [{unit}]' if unit else ''} | {_fmt(ref, scale) if ref is not None else ''} | "
                      f"{_fmt(vf, scale)}{_diff(vf, ref)} | {_fmt(vc, scale)}{_diff(vc, ref)} |")
     wf = foam.get("wall_seconds") if foam else None
     wc = cap.get("wall_seconds") if cap else None
@@ -107,6 +111,17 @@ def table(entry):
     lines.append(f"| wall time [s] (simulated time [s]) | | "
                  f"{_fmt(wf, 1)} ({_fmt(end_f, 1)}) | {_fmt(wc, 1)} ({_fmt(end_c, 1)}) |")
     return "\n".join(lines)
+
+
+def reference_table(entry):
+    """The OpenFOAM side alone (for a case README / docs/validation.md): metric | analytic | OpenFOAM."""
+    full = table(entry).splitlines()
+    rows = ["| metric | analytic | OpenFOAM interFoam v1912 |", "|---|---|---|"]
+    for line in full[2:]:
+        cells = [c.strip() for c in line.strip("|").split("|")]
+        if cells[2] not in ("—", "— (—)"):
+            rows.append(f"| {cells[0]} | {cells[1]} | {cells[2]} |")
+    return "\n".join(rows)
 
 
 def plots(entry, out_dir):

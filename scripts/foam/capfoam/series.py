@@ -6,9 +6,9 @@
 
 The summary takes the last sample of each metric ("final"), the extrema that matter
 (overshoot of a rise, largest spurious speed), the time at which a rise first comes
-within 1 % of its final value, the oscillation period (metrics.period of the top
-height) and the sliding speed (slope of a line fitted to the downhill centroid position
-over the last half of the run); for drops also the time mean over whole periods of the
+within 1 % of its final value, the oscillation period (metrics.period of the
+l = 2 amplitude p2_amplitude) and the sliding speed (slope of a line fitted to the downhill centroid position
+over the last fifth of the run) and acceleration (a parabola over the second half); for drops also the time mean over whole periods of the
 height's oscillation in the second half (a drop that still rocks about its equilibrium:
 "mean_last_quarter" names it for the table; from_time/to_time say which span).
 """
@@ -85,9 +85,14 @@ def summarise(case, series):
         s = column(series, "max_speed")
         out["max_speed_overall"] = float(np.nanmax(s[1:])) if s.size > 1 else float(s[0])
     if case.kind == "sphere":
+        a2 = column(series, "p2_amplitude")
+        if np.isfinite(a2).any():
+            out["max_abs_p2_amplitude"] = float(np.nanmax(np.abs(a2)))
         if case.physics.get("epsilon"):
-            T, n = metrics.period(t, column(series, "height"), skip=0.0)
-            out["period"], out["period_crossings"] = T, n
+            a2 = column(series, "p2_amplitude")
+            T, n = metrics.period(t, a2, skip=0.0)
+            out["period_zero_crossings"], out["period_crossings"] = T, n
+            out["period"] = metrics.period_fit(t, a2)
         lp = column(series, "laplace_pressure")
         if np.isfinite(lp).any():
             half = t >= 0.5 * t[-1]
@@ -101,10 +106,15 @@ def summarise(case, series):
         out["mean_last_quarter"].update(from_time=float(t0), to_time=float(t1))
     if "downhill_position" in series[-1]:
         x = column(series, "downhill_position")
-        half = t >= 0.5 * t[-1]
-        if half.sum() >= 2:
-            out["sliding_speed"] = float(np.polyfit(t[half], x[half], 1)[0])
-        out["slide_distance"] = float(x[-1] - x[0])
+        ok = np.isfinite(x)
+        last = ok & (t >= 0.8 * t[-1])
+        if last.sum() >= 2:                          # speed at the end: line over the last fifth
+            out["sliding_speed"] = float(np.polyfit(t[last], x[last], 1)[0])
+        late = ok & (t >= 0.5 * t[-1])
+        if late.sum() >= 3:                          # x = x0 + v t + a t^2 / 2 over the second half
+            out["sliding_acceleration"] = float(2.0 * np.polyfit(t[late], x[late], 2)[0])
+        if ok.any():
+            out["slide_distance"] = float(x[ok][-1] - x[ok][0])
     return out
 
 
