@@ -93,7 +93,7 @@ def main():
         return 0
     from capfoam.report import write_report
     notes = ["Values are the last written time unless the row says otherwise; "
-             "percentages are differences from the analytic answer.  "
+             "brackets give the difference from the analytic answer (degrees for angles, else per cent).  "
              "Cases are described in cases/<name>/README.md."]
     path = write_report(entries, pathlib.Path(args.report or pathlib.Path(args.work) / "report"), notes)
     print(f"compare: {len(entries)} case(s) -> {path}")

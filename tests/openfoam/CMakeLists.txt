@@ -54,3 +54,10 @@ add_test(NAME openfoam_metrics
   COMMAND ${CAPFOAM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_metrics.py -v)
 set_tests_properties(openfoam_metrics PROPERTIES LABELS openfoam TIMEOUT 120
   ENVIRONMENT "${capfoam_env}")
+
+# The capillary column filled from stand-in frames (analytic caps as .vdb level sets).
+add_test(NAME openfoam_compare_fake_capillary
+  COMMAND ${CAPFOAM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_smoke.py sessile-drop --fake-capillary
+          --work ${capfoam_work}/smoke)
+set_tests_properties(openfoam_compare_fake_capillary PROPERTIES LABELS openfoam TIMEOUT 120
+  ENVIRONMENT "${capfoam_env}" FIXTURES_REQUIRED openfoam_sessile-drop_smoke_run)

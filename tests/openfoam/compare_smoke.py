@@ -4,8 +4,15 @@ that this solver cannot run the case yet, exit status 3) then compare.py, which 
 write the report with the capillary side shown as missing or present, not crash.
 
   tests/openfoam/compare_smoke.py CASE --work DIR      (DIR holds the case's smoke run)
+  tests/openfoam/compare_smoke.py sessile-drop --work DIR --fake-capillary
+
+--fake-capillary stands in for the solver (drop cases): it writes what capillary-run
+writes — frame.NNNN.vdb with a `surface` level set (analytic caps relaxing from 90 deg to
+the variant's angle), run.json with totals.wall_seconds — and checks that the capillary
+column of the report is filled from them by the same metric code.
 """
 import argparse
+import json
 import pathlib
 import subprocess
 import sys
@@ -18,13 +25,18 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("case")
     ap.add_argument("--work", required=True)
+    ap.add_argument("--fake-capillary", action="store_true")
     args = ap.parse_args()
-    cap = subprocess.run([PY, str(ROOT / "scripts/foam/run_capillary.py"), args.case, "--work", args.work],
-                         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    print(cap.stdout.strip())
-    if cap.returncode not in (0, 3):
-        print(f"FAIL: run_capillary.py exited {cap.returncode}", file=sys.stderr)
-        return 1
+    if args.fake_capillary:
+        fake_capillary(args.case, args.work)
+        cap = subprocess.CompletedProcess([], 0)
+    else:
+        cap = subprocess.run([PY, str(ROOT / "scripts/foam/run_capillary.py"), args.case, "--work", args.work],
+                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        print(cap.stdout.strip())
+        if cap.returncode not in (0, 3):
+            print(f"FAIL: run_capillary.py exited {cap.returncode}", file=sys.stderr)
+            return 1
     report = pathlib.Path(args.work) / "report-smoke"
     cmp = subprocess.run([PY, str(ROOT / "scripts/foam/compare.py"), args.case, "--work", args.work,
                           "--report", str(report)], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
@@ -36,10 +48,33 @@ def main():
     ok = f"## {args.case}" in text and "| metric |" in text and list(report.glob("*.png"))
     if cap.returncode == 3 and "capillary side missing: this solver cannot run case" not in text:
         ok = False
+    if args.fake_capillary and "capillary side missing" in text:
+        ok = False
     if not ok:
         print("FAIL: the report lacks the case's table, its plots or the missing-side note", file=sys.stderr)
         return 1
     return 0
+
+
+def fake_capillary(name, work):
+    sys.path.insert(0, str(ROOT / "scripts" / "foam"))
+    from capfoam.cases import Case
+    from capfoam.caprun import scene_fps
+    from capfoam import synthetic
+    case = Case(name)
+    out = case.work_dir(work) / "capillary"
+    out.mkdir(parents=True, exist_ok=True)
+    for old in out.glob("frame.*.vdb"):
+        old.unlink()
+    theta = case.physics["theta"]
+    for n in range(6):                       # 90 deg relaxing to theta
+        angle = theta + (90 - theta) * 0.5 ** n
+        synthetic.write_vdb_cap(out / f"frame.{n:04d}.vdb", angle, 1e-3, dx=1e-4)
+    (out / "run.json").write_text(json.dumps({"totals": {"wall_seconds": 1.5}}))
+    (out / "status.json").write_text(json.dumps({"status": "ok", "fps": scene_fps(case.dir / "scene.yaml"),
+                                                 "wall_seconds": 1.5}))
+    if (out / "metrics.json").exists():
+        (out / "metrics.json").unlink()
 
 
 if __name__ == "__main__":

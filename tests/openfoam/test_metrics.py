@@ -8,7 +8,7 @@ and read back by the same readers the comparison uses.  Tolerances:
   spherical-cap angle +-1 deg; near-wall angle +-1.5 deg; base radius (cap fit and near
   wall) and height +-1 %; volume +-5 % (level set: voxel fractions from the distance)
   and +-0.5 % (OpenFOAM: exact fractions).
-Also: the period detector and the analytic formulas on known inputs.
+Also: the period detectors, the l = 2 amplitude and the analytic formulas on known inputs.
 
   /usr/bin/python3 tests/openfoam/test_metrics.py [-v]     (work files in $CAPFOAM_TEST_WORK or a temp dir)
 """
@@ -84,6 +84,23 @@ class Series(unittest.TestCase):
         T, n = metrics.period(t, s)
         self.assertGreaterEqual(n, 6)
         self.assertAlmostEqual(T, 8.28e-3, delta=0.02 * 8.28e-3)
+        self.assertAlmostEqual(metrics.period_fit(t, s), 8.28e-3, delta=0.02 * 8.28e-3)
+
+    def test_period_fit_with_offset_and_noise(self):
+        rng = np.random.default_rng(5)
+        t = np.linspace(0, 0.03, 151)
+        s = 0.025 + 0.025 * np.cos(2 * math.pi * t / 9.6e-3) + 0.003 * rng.standard_normal(t.size)
+        self.assertAlmostEqual(metrics.period_fit(t, s), 9.6e-3, delta=0.03 * 9.6e-3)
+
+    def test_p2_amplitude_of_a_deformed_sphere(self):
+        phi = np.linspace(0, math.pi / 2, 400)
+        rho = 1e-3 * (1 + 0.05 * 0.5 * (3 * np.cos(phi) ** 2 - 1))
+        pts = np.column_stack([rho * np.sin(phi), rho * np.cos(phi), np.zeros_like(phi)])
+        snap = readers.Snapshot(time=0.0, points=pts, centres=np.zeros((1, 3)), volumes=np.ones(1),
+                                fraction=np.ones(1))
+        geom = {"wall_point": [0, 0, 0], "wall_normal": [0, 1, 0], "axis_point": [0, 0, 0],
+                "openfoam": {"axisymmetric": True, "dx": 4e-5}}
+        self.assertAlmostEqual(metrics.drop_metrics(snap, geom, "openfoam")["p2_amplitude"], 0.05, delta=1e-3)
 
     def test_analytic(self):
         self.assertAlmostEqual(analytic.jurin_height(0.0707106, 45, 1000, 10, 1e-3), 0.01, delta=1e-6)

@@ -86,8 +86,13 @@ def _fmt(v, scale):
     return f"{x:.4g}"
 
 
-def _diff(v, ref):
-    if not (np.isfinite(v) and ref is not None and np.isfinite(ref)) or ref == 0:
+def _diff(v, ref, unit=""):
+    """The difference from the analytic answer: in degrees for angles, else in per cent."""
+    if not (np.isfinite(v) and ref is not None and np.isfinite(ref)):
+        return ""
+    if unit == "deg":
+        return f" ({v - ref:+.1f}°)"
+    if ref == 0:
         return ""
     return f" ({100.0 * (v - ref) / abs(ref):+.1f} %)"
 
@@ -103,7 +108,7 @@ def table(entry):
             continue
         ref = ana.get(akey) if akey else None
         lines.append(f"| {label}{f' [{unit}]' if unit else ''} | {_fmt(ref, scale) if ref is not None else ''} | "
-                     f"{_fmt(vf, scale)}{_diff(vf, ref)} | {_fmt(vc, scale)}{_diff(vc, ref)} |")
+                     f"{_fmt(vf, scale)}{_diff(vf, ref, unit)} | {_fmt(vc, scale)}{_diff(vc, ref, unit)} |")
     wf = foam.get("wall_seconds") if foam else None
     wc = cap.get("wall_seconds") if cap else None
     end_f = foam["summary"].get("end_time") if foam else None
