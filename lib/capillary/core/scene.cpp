@@ -431,6 +431,7 @@ Scene Loader::read(const YAML::Node& r) const {
     s.solver.particleRadius = number(v["particle_radius"]);
     s.solver.particleSearchRadius = number(v["particle_search_radius"]);
     s.solver.pressureRtol = number(v["pressure_rtol"]);
+    s.solver.densityCorrection = number(v["density_correction"]);
     s.output.dir = r["output"]["dir"].Scalar();
     s.output.every = integer(r["output"]["every"]);
     return s;

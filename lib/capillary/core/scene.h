@@ -31,9 +31,12 @@
 //     max_substeps: per frame = 1000
 //     particles_per_cell: = 8         (seeding density)
 //     min_particles_per_cell / max_particles_per_cell: = 3 / 16 (reseeding range)
-//     particle_radius: voxels = 1.0   (r of the Zhu-Bridson fluid surface)
+//     particle_radius: voxels = 0.6   (r of the Zhu-Bridson fluid surface; 0.6 puts a
+//                                      flat pool within 0.2 voxel and a ball within 0.1
+//                                      voxel of the seeded shape at 8 particles/cell)
 //     particle_search_radius: voxels = 2.0   (R >= particle_radius)
 //     pressure_rtol: = 1e-8           (default KSP rtol; -pressure_ksp_rtol overrides)
+//     density_correction: [0,1] = 0.1 (particle-density drift removed per substep)
 //   output: {dir: path = "out", every: frames = 1}
 #pragma once
 
@@ -90,9 +93,10 @@ struct Scene {
         int particlesPerCell = 8;
         int minParticlesPerCell = 3;
         int maxParticlesPerCell = 16;
-        double particleRadius = 1.0;        // voxels (r / dx)
+        double particleRadius = 0.6;        // voxels (r / dx)
         double particleSearchRadius = 2.0;  // voxels (R / dx)
         double pressureRtol = 1e-8;
+        double densityCorrection = 0.1;     // per substep, see particles/particle_density.h
     } solver;
     struct Output { std::string dir = "out"; int every = 1; } output;
 };

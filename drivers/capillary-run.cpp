@@ -1,0 +1,79 @@
+// capillary-run — simulate a scene and write its frames.
+//
+// Description:
+//   Reads a YAML scene (SI units; `--help-scene` lists every key), runs it and writes
+//   DIR/frame.NNNN.vdb (level set `surface`, points `particles`), DIR/stats.csv and
+//   DIR/run.json. With no scene it runs the built-in default (a dam break around a
+//   sphere, about a minute on one core).
+//
+// Sample runs:
+//   capillary-run                                   # built-in default scene into ./out
+//   capillary-run cases/dam-break/scene.yaml --out /tmp/dam --set solver.cfl=0.5
+//   capillary-run scene.yaml -pressure_ksp_monitor -pressure_pc_type gamg -log_view
+//
+// PETSc options (anything from the first single-dash option on, e.g. -pressure_…,
+// -log_view) are passed to PETSc; they come after the driver's own arguments.
+#include "capillary/core/error.h"
+#include "capillary/core/scene.h"
+#include "capillary/sim/run_scene.h"
+#include "capillary/solvers/petsc_session.h"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <openvdb/openvdb.h>
+
+#include <cctype>
+
+int main(int argc, char** argv) {
+    // 1. Split the command line: ours first, PETSc's from the first single-dash option.
+    std::vector<std::string> ours{argv[0]}, petsc;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        const bool petscStyle = a.size() > 1 && a[0] == '-' && std::isalpha(a[1]) && a != "-h";
+        if (!petsc.empty() || petscStyle) petsc.push_back(a);
+        else ours.push_back(a);
+    }
+
+    // 2. Our arguments.
+    CLI::App app{"capillary-run: simulate a capillary scene"};
+    std::string scenePath, outDir;
+    std::vector<std::string> overrides;
+    bool quiet = false, helpScene = false;
+    app.add_option("scene", scenePath, "scene YAML file (default: the built-in dam break)");
+    app.add_option("--out", outDir, "output folder (default: the scene's output.dir)");
+    app.add_option("--set", overrides, "override a scene key: key.path=value")->take_all();
+    app.add_flag("--quiet", quiet, "no progress on stderr");
+    app.add_flag("--help-scene", helpScene, "list every scene key with unit, default and help");
+    std::vector<char*> ourArgv;
+    for (auto& s : ours) ourArgv.push_back(s.data());
+    CLI11_PARSE(app, int(ourArgv.size()), ourArgv.data());
+    if (helpScene) {
+        fmt::print("{}", capillary::sceneSchemaHelp());
+        return 0;
+    }
+
+    try {
+        // 3. PETSc and MPI, then the scene (validated before anything is written).
+        capillary::PetscSession session(petsc);
+        openvdb::initialize();
+        const capillary::Scene scene =
+            scenePath.empty()
+                ? capillary::loadSceneFromString(capillary::defaultSceneYaml(), "<built-in>",
+                                                 overrides)
+                : capillary::loadScene(scenePath, overrides);
+        if (outDir.empty()) outDir = scene.output.dir;
+
+        // 4. Run.
+        const capillary::RunTotals t = capillary::runScene(scene, {outDir, quiet, petsc});
+        if (capillary::PetscSession::rank() == 0)
+            fmt::print(stderr, "capillary-run: {} frames, {} substeps in {:.1f} s; output in {}\n",
+                       t.frames, t.substeps, t.wallSeconds, outDir);
+    } catch (const capillary::Error& e) {
+        fmt::print(stderr, "capillary-run: error: {}\n", e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "capillary-run: error: {}\n", e.what());
+        return 1;
+    }
+    return 0;
+}

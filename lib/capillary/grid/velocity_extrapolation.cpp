@@ -1,0 +1,131 @@
+#include "capillary/grid/velocity_extrapolation.h"
+
+#include <openvdb/tree/LeafManager.h>
+
+namespace capillary {
+
+namespace {
+
+using openvdb::Coord;
+using openvdb::FloatGrid;
+
+// Step 1: a valid-mask grid (value 1 valid, 0 not) on the component's topology.
+openvdb::Int32Grid::Ptr validFaces(int a, const FloatGrid& w, const FluidCellIndex& cells,
+                                   const FloatGrid& mass, const FloatGrid& u) {
+    auto valid = openvdb::Int32Grid::create(0);
+    valid->tree().topologyUnion(u.tree());
+    openvdb::tree::LeafManager<openvdb::Int32Tree> leaves(valid->tree());
+    leaves.foreach([&](openvdb::Int32Tree::LeafNodeType& leaf, size_t) {
+        auto wAcc = w.getConstAccessor();
+        auto mAcc = mass.getConstAccessor();
+        FluidCellIndex::Reader rows = cells.reader();
+        for (auto it = leaf.beginValueOn(); it; ++it) {
+            const Coord hi = it.getCoord();
+            Coord lo = hi;
+            lo[a] -= 1;
+            it.setValue(wAcc.getValue(hi) > 0 &&
+                        (rows.row(lo) >= 0 || rows.row(hi) >= 0 || mAcc.getValue(hi) > 0));
+        }
+    });
+    return valid;
+}
+
+// Step 2: one breadth-first layer; returns the number of faces newly filled.
+size_t extendOneLayer(FloatGrid& u, openvdb::Int32Grid& valid) {
+    const FloatGrid::Ptr uOld = u.deepCopy();
+    const openvdb::Int32Grid::Ptr validOld = valid.deepCopy();
+    std::atomic<size_t> filled{0};
+    openvdb::tree::LeafManager<openvdb::FloatTree> leaves(u.tree());
+    leaves.foreach([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
+        auto uAcc = uOld->getConstAccessor();
+        auto vAcc = validOld->getConstAccessor();
+        auto vOut = valid.getAccessor();  // distinct voxels per leaf: no write conflicts
+        size_t n = 0;
+        for (auto it = leaf.beginValueOn(); it; ++it) {
+            const Coord c = it.getCoord();
+            if (vAcc.getValue(c)) continue;
+            double sum = 0;
+            int count = 0;
+            for (int d = 0; d < 6; ++d) {
+                Coord nb = c;
+                nb[d / 2] += (d % 2) ? 1 : -1;
+                if (vAcc.getValue(nb)) {
+                    sum += uAcc.getValue(nb);
+                    ++count;
+                }
+            }
+            if (count) {
+                it.setValue(float(sum / count));
+                vOut.setValueOnly(c, 1);
+                ++n;
+            }
+        }
+        filled += n;
+    });
+    return filled;
+}
+
+// Steps 2 and the zeroing of unreached faces, for one component.
+void extendComponent(FloatGrid& u, openvdb::Int32Grid& valid, int layers) {
+    for (int layer = 0; layer < layers; ++layer)
+        if (extendOneLayer(u, valid) == 0) break;
+    openvdb::tree::LeafManager<openvdb::FloatTree> leaves(u.tree());
+    leaves.foreach([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
+        auto vAcc = valid.getConstAccessor();
+        for (auto it = leaf.beginValueOn(); it; ++it)
+            if (!vAcc.getValue(it.getCoord())) it.setValue(0.f);
+    });
+}
+
+}  // namespace
+
+void fillEmptyFaces(const MacVelocity& mass, int layers, MacVelocity& u) {
+    for (int a = 0; a < 3; ++a) {
+        auto valid = openvdb::Int32Grid::create(0);
+        valid->tree().topologyUnion(u.comp[a]->tree());
+        openvdb::tree::LeafManager<openvdb::Int32Tree> leaves(valid->tree());
+        leaves.foreach([&](openvdb::Int32Tree::LeafNodeType& leaf, size_t) {
+            auto m = mass.comp[a]->getConstAccessor();
+            for (auto it = leaf.beginValueOn(); it; ++it) it.setValue(m.getValue(it.getCoord()) > 0);
+        });
+        extendComponent(*u.comp[a], *valid, layers);
+    }
+}
+
+void extrapolateVelocity(const GridGeometry& g, const SolidSet& solids,
+                         const std::array<FloatGrid::Ptr, 3>& faceWeights,
+                         const FluidCellIndex& cells, const MacVelocity& mass, int layers,
+                         MacVelocity& u) {
+    for (int a = 0; a < 3; ++a) {
+        auto valid = validFaces(a, *faceWeights[a], cells, *mass.comp[a], *u.comp[a]);
+        extendComponent(*u.comp[a], *valid, layers);
+    }
+
+    // Step 3: solid and wall constraint, reading the extrapolated field.
+    const MacVelocity uExt = u.deepCopy();
+    for (int a = 0; a < 3; ++a) {
+        openvdb::tree::LeafManager<openvdb::FloatTree> leaves(u.comp[a]->tree());
+        leaves.foreach([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
+            auto w = faceWeights[a]->getConstAccessor();
+            MacSampler sampler(uExt);
+            for (auto it = leaf.beginValueOn(); it; ++it) {
+                const Coord c = it.getCoord();
+                if (g.isWallFace(c, a)) {
+                    it.setValue(0.f);
+                    continue;
+                }
+                if (w.getValue(c) > 0) continue;
+                const openvdb::Vec3d x = g.faceCenter(c, a);
+                if (solids.empty() || solids.phi(x) > 0) continue;
+                openvdb::Vec3d s = c.asVec3d();
+                s[a] -= 0.5;
+                const openvdb::Vec3d v = sampler.velocity(s);
+                const openvdb::Vec3d us = solids.velocity(x);
+                const openvdb::Vec3d n = solids.normal(x, 0.25 * g.dx());
+                it.setValue(float(v[a] - (v - us).dot(n) * n[a]));
+            }
+        });
+    }
+}
+
+}  // namespace capillary

@@ -1,0 +1,38 @@
+// capillary/grid/velocity_extrapolation.h — fill faces the pressure solve did not
+// reach, so that advection and grid→particle transfer see a sensible field near the
+// surface and in the solids.
+//
+//   extrapolateVelocity(geometry, solids, weights, cells, layers, u);
+//
+// 1. Valid faces: open (w_f > 0) with a fluid cell on at least one side, or reached by
+//    particles in the transfer (mass > 0: their velocity carries the particles' APIC
+//    affine field, which a neighbour average would flatten — measured: a spinning free
+//    ball lost 6% of its angular momentum in 100 substeps without them).
+// 2. For layer = 1..layers: every invalid face with a valid 6-neighbour (same
+//    component) takes the mean of those neighbours and becomes valid (breadth-first,
+//    Bridson 2015 §4.4). Faces never reached are set to 0.
+// 3. Solid constraint: on faces inside a solid (w_f = 0) and on domain walls, the normal
+//    part of the velocity relative to the solid is removed,
+//        u ← u − ((u − u_s)·n) n,
+//    so the fluid can slide along a solid but not enter it (n the solid normal; on a
+//    wall face n = e_a, so u_a = u_s,a = 0).
+#pragma once
+
+#include "capillary/geometry/solid_set.h"
+#include "capillary/grid/fluid_cell_index.h"
+#include "capillary/grid/mac_velocity.h"
+
+namespace capillary {
+
+// After particle→grid: faces that no particle reached (mass 0) take the breadth-first
+// mean of their neighbours (step 2 above, with "valid" = mass > 0), so that the
+// pressure solve never sees a spurious u = 0 inside the fluid region (cells with
+// φf < 0 but no particles, e.g. a thin layer beyond the outermost particles).
+void fillEmptyFaces(const MacVelocity& mass, int layers, MacVelocity& u);
+
+void extrapolateVelocity(const GridGeometry& g, const SolidSet& solids,
+                         const std::array<openvdb::FloatGrid::Ptr, 3>& faceWeights,
+                         const FluidCellIndex& cells, const MacVelocity& mass, int layers,
+                         MacVelocity& u);
+
+}  // namespace capillary

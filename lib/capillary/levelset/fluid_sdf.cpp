@@ -1,0 +1,65 @@
+#include "capillary/levelset/fluid_sdf.h"
+
+#include <openvdb/points/PointConversion.h>
+#include <openvdb/points/PointDataGrid.h>
+#include <openvdb/points/PointRasterizeSDF.h>
+#include <openvdb/tools/FastSweeping.h>
+#include <openvdb/tools/PointIndexGrid.h>
+
+namespace capillary {
+
+namespace {
+// Adapts a vector of positions to OpenVDB's point-list interface.
+struct PositionList {
+    using PosType = openvdb::Vec3R;
+    using value_type = openvdb::Vec3R;
+    const std::vector<openvdb::Vec3f>& p;
+    size_t size() const { return p.size(); }
+    void getPos(size_t n, openvdb::Vec3R& xyz) const { xyz = p[n]; }
+};
+}  // namespace
+
+openvdb::points::PointDataGrid::Ptr makePointDataGrid(const GridGeometry& g,
+                                                      const Particles& particles,
+                                                      bool withVelocity) {
+    using namespace openvdb;
+    PositionList list{particles.position};
+    auto index = tools::createPointIndexGrid<tools::PointIndexGrid>(list, *g.transform());
+    auto points = points::createPointDataGrid<points::NullCodec, points::PointDataGrid>(
+        *index, list, *g.transform());
+    if (withVelocity) {
+        points::appendAttribute<Vec3f>(points->tree(), "v");
+        points::PointAttributeVector<Vec3f> v(particles.velocity);
+        points::populateAttribute<points::PointDataTree, tools::PointIndexTree,
+                                  points::PointAttributeVector<Vec3f>>(
+            points->tree(), index->tree(), "v", v);
+    }
+    points->setName("particles");
+    return points;
+}
+
+openvdb::FloatGrid::Ptr buildFluidSdf(const GridGeometry& g, const Particles& particles,
+                                      const FluidSdfParams& params) {
+    using namespace openvdb;
+    const double dx = g.dx();
+    if (particles.size() == 0) {
+        auto empty = createLevelSet<FloatGrid>(dx, float(params.halfWidth));
+        empty->setTransform(g.transform());
+        return empty;
+    }
+    auto points = makePointDataGrid(g, particles, /*withVelocity=*/false);
+    // 1. Zhu–Bridson averaged spheres.
+    FloatGrid::Ptr phi = points::rasterizeSmoothSpheres<points::PointDataGrid, FloatGrid>(
+        *points, /*radius=*/params.radiusVoxels * dx,
+        /*searchRadius=*/params.searchRadiusVoxels * dx, /*halfband=*/params.halfWidth,
+        g.transform());
+    // 2. Redistance (fast sweeping) over the same band.
+    FloatGrid::Ptr sdf = tools::sdfToSdf(*phi, /*isoValue=*/0.f, /*nIter=*/1);
+    if (!sdf) sdf = phi;
+    sdf->setTransform(g.transform());
+    sdf->setGridClass(GRID_LEVEL_SET);
+    sdf->setName("surface");
+    return sdf;
+}
+
+}  // namespace capillary

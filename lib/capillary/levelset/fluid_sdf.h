@@ -1,0 +1,37 @@
+// capillary/levelset/fluid_sdf.h — the fluid's signed distance φf rebuilt from particles.
+//
+//   openvdb::FloatGrid::Ptr phi = buildFluidSdf(geometry, particles, params);
+//
+// 1. Zhu & Bridson 2005 averaged spheres (OpenVDB points::rasterizeSmoothSpheres):
+//      x̄(x) = Σ k(|x−x_p|/R) x_p / Σ k,   φ(x) = |x − x̄(x)| − r,   k(s) = max(0, 1−s²)³
+//    with particle radius r and search radius R (scene: solver.particle_radius and
+//    solver.particle_search_radius, in voxels).
+// 2. Redistancing by fast sweeping (tools::sdfToSdf) so that |∇φ| = 1 in the band, which
+//    the ghost-fluid θ fractions (and, later, curvature) rely on.
+// The result is a level set (GRID_LEVEL_SET, negative inside, world units) whose narrow
+// band is `halfWidth` voxels on each side; farther inside, values are −background.
+#pragma once
+
+#include "capillary/grid/grid_geometry.h"
+#include "capillary/particles/particles.h"
+
+#include <openvdb/openvdb.h>
+
+namespace capillary {
+
+struct FluidSdfParams {
+    double radiusVoxels = 1.0;        // r / dx
+    double searchRadiusVoxels = 2.0;  // R / dx
+    int halfWidth = 3;                // narrow-band half width in voxels
+};
+
+openvdb::FloatGrid::Ptr buildFluidSdf(const GridGeometry& g, const Particles& particles,
+                                      const FluidSdfParams& params);
+
+// Points grid holding the particles' positions (and velocity as attribute "v" when
+// `withVelocity`), on the simulation transform: used for rasterization and output.
+openvdb::points::PointDataGrid::Ptr makePointDataGrid(const GridGeometry& g,
+                                                      const Particles& particles,
+                                                      bool withVelocity);
+
+}  // namespace capillary

@@ -1,0 +1,30 @@
+#include "capillary/particles/advection.h"
+
+#include <tbb/parallel_for.h>
+
+namespace capillary {
+
+void advectParticles(const GridGeometry& g, const MacVelocity& u, const SolidSet& solids,
+                     double dt, Particles& particles) {
+    const double dx = g.dx(), eps = 0.05 * dx;
+    openvdb::Vec3d lo = g.min(), hi = g.min() + dx * g.cells().asVec3d();
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, particles.size(), 1024), [&](const auto& r) {
+        MacSampler s(u);
+        auto vel = [&](const openvdb::Vec3d& x) { return s.velocity(g.worldToIndex(x)); };
+        for (size_t p = r.begin(); p < r.end(); ++p) {
+            openvdb::Vec3d x(particles.position[p]);
+            const openvdb::Vec3d k1 = vel(x);
+            const openvdb::Vec3d k2 = vel(x + 0.5 * dt * k1);
+            const openvdb::Vec3d k3 = vel(x + 0.75 * dt * k2);
+            x += dt * (2.0 * k1 + 3.0 * k2 + 4.0 * k3) / 9.0;
+            if (!solids.empty()) {
+                const double phi = solids.phi(x);
+                if (phi < eps) x += (eps - phi) * solids.normal(x, 0.25 * dx);
+            }
+            for (int a = 0; a < 3; ++a) x[a] = std::min(std::max(x[a], lo[a] + eps), hi[a] - eps);
+            particles.position[p] = openvdb::Vec3f(x);
+        }
+    });
+}
+
+}  // namespace capillary

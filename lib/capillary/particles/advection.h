@@ -1,0 +1,20 @@
+// capillary/particles/advection.h — move particles through the divergence-free grid
+// velocity, then keep them out of solids and inside the domain.
+//
+// Ralston's third-order Runge–Kutta in the (extrapolated) MAC velocity u:
+//   k1 = u(x),  k2 = u(x + ½dt k1),  k3 = u(x + ¾dt k2),  x ← x + dt (2k1 + 3k2 + 4k3)/9
+// A particle that ends inside a solid (φs < 0) is pushed out along ∇φs to
+// φs = ε (ε = 0.05 dx); one that ends outside the domain box is clamped back inside it
+// by the same ε (the walls are solids too). Nothing is deleted here.
+#pragma once
+
+#include "capillary/geometry/solid_set.h"
+#include "capillary/grid/mac_velocity.h"
+#include "capillary/particles/particles.h"
+
+namespace capillary {
+
+void advectParticles(const GridGeometry& g, const MacVelocity& u, const SolidSet& solids,
+                     double dt, Particles& particles);
+
+}  // namespace capillary

@@ -1,0 +1,32 @@
+// capillary/particles/particle_density.h — keep the particles evenly spread.
+//
+// FLIP particles move in a field that is divergence-free on the MAC grid but not
+// pointwise (trilinear interpolation), so over many substeps they drift apart in some
+// places and crowd in others; a particle-defined surface then gains or loses volume
+// (measured: a 2 s dam break at 15 cells per column grew ~30% with no correction).
+// Following the particle-density correction of Kugelstadt et al. 2019 (and Houdini's
+// "preserve volume"), the pressure solve is given a target divergence
+//
+//   D_c = (β / dt) · clamp(n_c / n_0 − 1, −1, 1)
+//
+// in fluid cells at least 1.5 voxels deep (φf ≤ −1.5 dx, so that every face's kernel
+// lies inside the fluid), where n_c is the particle weight of the cell (mean trilinear
+// mass of its faces that are not domain walls), n_0 = particles_per_cell
+// and β = solver.density_correction the fraction of the error removed per substep:
+// crowded cells expand, sparse cells contract. β = 0 switches it off.
+#pragma once
+
+#include "capillary/grid/grid_geometry.h"
+#include "capillary/grid/mac_velocity.h"
+
+namespace capillary {
+
+// The target-divergence grid (1/s) on the band, or nullptr when beta = 0.
+openvdb::FloatGrid::Ptr densityCorrectionDivergence(const GridGeometry& g,
+                                                    const openvdb::FloatGrid& phi,
+                                                    const MacVelocity& mass,
+                                                    const openvdb::MaskGrid& band,
+                                                    double particlesPerCell, double beta,
+                                                    double dt);
+
+}  // namespace capillary

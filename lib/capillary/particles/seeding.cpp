@@ -1,0 +1,104 @@
+#include "capillary/particles/seeding.h"
+
+#include "capillary/geometry/analytic_shape.h"
+
+#include <cmath>
+
+namespace capillary {
+
+openvdb::Vec3d samplePointInCell(const openvdb::Coord& c, int i, int perCell, uint64_t seed) {
+    const uint64_t key = uint64_t(int64_t(c[0]) * 73856093 ^ int64_t(c[1]) * 19349663 ^
+                                  int64_t(c[2]) * 83492791) ^ (seed << 32);
+    const int k = int(std::lround(std::cbrt(double(perCell))));
+    openvdb::Vec3d s;
+    if (k * k * k == perCell) {  // stratified with jitter
+        const int sub[3] = {i % k, (i / k) % k, i / (k * k)};
+        for (int a = 0; a < 3; ++a)
+            s[a] = c[a] - 0.5 + (sub[a] + hashUniform(key, uint64_t(3 * i + a))) / k;
+    } else {
+        for (int a = 0; a < 3; ++a) s[a] = c[a] - 0.5 + hashUniform(key, uint64_t(3 * i + a));
+    }
+    return s;
+}
+
+void seedBodies(const GridGeometry& g, const std::vector<FluidBody>& bodies,
+                const SolidSet& solids, int perCell, Particles& particles) {
+    for (const FluidBody& body : bodies) {
+        const Shape& s = body.shape;
+        openvdb::Vec3d lo, hi, centre;
+        if (s.kind == ShapeKind::Sphere) {
+            centre = toVec(s.center);
+            lo = centre - openvdb::Vec3d(s.radius);
+            hi = centre + openvdb::Vec3d(s.radius);
+        } else {
+            lo = toVec(s.min);
+            hi = toVec(s.max);
+            centre = 0.5 * (lo + hi);
+        }
+        const openvdb::Coord clo = g.cellOf(lo), chi = g.cellOf(hi);
+        const openvdb::Vec3d v = toVec(body.velocity), w = toVec(body.angularVelocity);
+        // The body's velocity gradient, for APIC: C r = ω × r.
+        const openvdb::Mat3s C(0.f, float(-w[2]), float(w[1]), float(w[2]), 0.f, float(-w[0]),
+                               float(-w[1]), float(w[0]), 0.f);
+        for (int i = std::max(0, clo[0]); i <= std::min(chi[0], g.cells()[0] - 1); ++i)
+            for (int j = std::max(0, clo[1]); j <= std::min(chi[1], g.cells()[1] - 1); ++j)
+                for (int k = std::max(0, clo[2]); k <= std::min(chi[2], g.cells()[2] - 1); ++k) {
+                    const openvdb::Coord c(i, j, k);
+                    for (int n = 0; n < perCell; ++n) {
+                        const openvdb::Vec3d x = g.indexToWorld(samplePointInCell(c, n, perCell, 0));
+                        if (signedDistance(s, x) >= 0) continue;
+                        if (!solids.empty() && solids.phi(x) <= 0) continue;
+                        const openvdb::Vec3d vel = v + w.cross(x - centre);
+                        particles.add(openvdb::Vec3f(x), openvdb::Vec3f(vel), C);
+                    }
+                }
+    }
+}
+
+ReseedCounts reseedParticles(const GridGeometry& g, const ParticleBins& bins,
+                             const openvdb::FloatGrid& phi, const openvdb::MaskGrid& band,
+                             const MacVelocity& u, const SolidSet& solids, Transfer transfer, int perCell,
+                             int minPerCell, int maxPerCell, uint64_t step, Particles& particles) {
+    ReseedCounts counts;
+    std::vector<char> keep(particles.size(), 1);
+    Particles added;
+    auto phiAcc = phi.getConstAccessor();
+    ParticleBins::Reader reader = bins.reader();
+    MacSampler sampler(u);
+    const double dx = g.dx();
+    // Cells with particles: thin out the crowded ones.
+    for (auto it = bins.counts().cbeginValueOn(); it; ++it) {
+        const openvdb::Coord c = it.getCoord();
+        auto [b, e] = reader.range(c);
+        for (int p = b + maxPerCell; p < e; ++p) keep[size_t(p)] = 0, ++counts.removed;
+    }
+    // Deep fluid cells (band voxels with φf <= −dx) that are short of particles.
+    for (auto it = band.cbeginValueOn(); it; ++it) {
+        const openvdb::Coord c = it.getCoord();
+        if (phiAcc.getValue(c) > -dx) continue;
+        if (!g.insideDomain(c)) continue;
+        const int have = reader.count(c);
+        if (have >= minPerCell) continue;
+        for (int n = have; n < perCell; ++n) {
+            const openvdb::Vec3d s = samplePointInCell(c, n, perCell, step + 1);
+            const openvdb::Vec3d x = g.indexToWorld(s);
+            if (!solids.empty() && solids.phi(x) <= 0) continue;
+            openvdb::Vec3f v;
+            openvdb::Mat3s C = openvdb::Mat3s::zero();
+            for (int a = 0; a < 3; ++a) {
+                openvdb::Vec3d grad;
+                v[a] = float(sampler.component(a, s, &grad));
+                if (transfer == Transfer::Apic)
+                    for (int bb = 0; bb < 3; ++bb) C(a, bb) = float(grad[bb] / dx);
+            }
+            added.add(openvdb::Vec3f(x), v, C);
+            ++counts.added;
+        }
+    }
+    if (counts.removed) particles.compact(keep);
+    for (size_t i = 0; i < added.size(); ++i)
+        particles.add(added.position[i], added.velocity[i], added.affine[i]);
+    return counts;
+}
+
+}  // namespace capillary

@@ -1,0 +1,45 @@
+// capillary/particles/seeding.h — particles in the fluid bodies, and reseeding.
+//
+// Seeding: every cell that may overlap a body gets `particlesPerCell` candidates,
+// stratified on a k×k×k sub-lattice with jitter when particlesPerCell = k³ (8 → 2×2×2),
+// uniform otherwise; a candidate is kept when it is inside the body, inside the domain
+// and outside every solid. A body's velocity is v + ω × (x − centre).
+//
+// Reseeding (after grid→particle): a cell whose centre lies at least one voxel inside
+// the fluid (φf ≤ −dx, so that new particles cannot grow the surface) and that holds
+// fewer than `minPerCell` particles gets new ones up to `particlesPerCell`, carrying
+// the grid velocity (and, for APIC, its gradient); a cell holding more than
+// `maxPerCell` keeps its first `maxPerCell` (in sorted order). Random numbers come from
+// a hash of (cell, step), so reseeding is the same for any number of threads.
+#pragma once
+
+#include "capillary/core/scene.h"
+#include "capillary/geometry/solid_set.h"
+#include "capillary/grid/mac_velocity.h"
+#include "capillary/particles/particle_bins.h"
+
+namespace capillary {
+
+// Unit-interval random numbers from a counter-based hash (splitmix64).
+inline double hashUniform(uint64_t key, uint64_t n) {
+    uint64_t z = key * 0x9E3779B97F4A7C15ull + n * 0xBF58476D1CE4E5B9ull + 0x94D049BB133111EBull;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return double(z >> 11) * (1.0 / 9007199254740992.0);
+}
+
+// The i-th of `perCell` sample points in cell c, in index space (see the header).
+openvdb::Vec3d samplePointInCell(const openvdb::Coord& c, int i, int perCell, uint64_t seed);
+
+void seedBodies(const GridGeometry& g, const std::vector<FluidBody>& bodies,
+                const SolidSet& solids, int particlesPerCell, Particles& particles);
+
+struct ReseedCounts { size_t added = 0, removed = 0; };
+
+ReseedCounts reseedParticles(const GridGeometry& g, const ParticleBins& bins,
+                             const openvdb::FloatGrid& phi, const openvdb::MaskGrid& band,
+                             const MacVelocity& u, const SolidSet& solids, Transfer transfer, int particlesPerCell,
+                             int minPerCell, int maxPerCell, uint64_t step, Particles& particles);
+
+}  // namespace capillary

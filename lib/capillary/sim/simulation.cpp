@@ -1,0 +1,199 @@
+#include "capillary/sim/simulation.h"
+
+#include "capillary/geometry/solid_fractions.h"
+#include "capillary/grid/velocity_extrapolation.h"
+#include "capillary/particles/advection.h"
+#include "capillary/particles/particle_density.h"
+#include "capillary/particles/seeding.h"
+#include "capillary/particles/transfers.h"
+#include "capillary/solvers/pressure_projection.h"
+
+#include <openvdb/tools/Morphology.h>
+#include <openvdb/tree/LeafManager.h>
+#include <tbb/parallel_reduce.h>
+
+#include <cmath>
+
+namespace capillary {
+
+namespace {
+double gravityMagnitude(const Scene& s) {
+    return std::sqrt(s.gravity[0] * s.gravity[0] + s.gravity[1] * s.gravity[1] +
+                     s.gravity[2] * s.gravity[2]);
+}
+}  // namespace
+
+Simulation::Simulation(const Scene& scene)
+    : scene_(scene),
+      geometry_(scene.domain.min, scene.domain.max, scene.domain.dx),
+      solids_(scene.colliders) {
+    // The band reaches ceil(cfl) + 3 voxels beyond the particles: they move at most cfl
+    // voxels in a substep, the transfers reach one voxel, advection samples one more.
+    bandLayers_ = int(std::ceil(scene.solver.cfl)) + 3;
+    sdfParams_.radiusVoxels = scene.solver.particleRadius;
+    sdfParams_.searchRadiusVoxels = scene.solver.particleSearchRadius;
+    seedBodies(geometry_, scene.fluid.bodies, solids_, scene.solver.particlesPerCell, particles_);
+
+    // Initial divergence-free velocity for the first advection: the bodies' velocities
+    // transferred to the grid and projected (without gravity). The projection's result
+    // does not depend on dt (p scales as 1/dt), so the frame length stands in for it.
+    const double dt0 = 1.0 / scene.time.fps;
+    updateColliders();
+    bins_.emplace(ParticleBins::build(geometry_, particles_));
+    buildFluidSdf();
+    particlesToGrid(/*dt=*/0.0);
+    SubstepStats unused;
+    solvePressure(dt0, unused);
+    extrapolateVelocity();
+}
+
+TimeStep Simulation::nextTimeStep(double timeToFrame) const {
+    return chooseTimeStep(maxParticleSpeed(), gravityMagnitude(scene_), geometry_.dx(),
+                          scene_.solver.cfl, timeToFrame, 1.0 / scene_.time.fps,
+                          scene_.solver.maxSubsteps);
+}
+
+SubstepStats Simulation::substep(const TimeStep& ts) {
+    SubstepStats stats;
+    const double dt = ts.dt;
+    StageTimes& t = stats.seconds;
+    { ScopedStage s(t, Stage::ColliderUpdate);      updateColliders(); }
+    { ScopedStage s(t, Stage::AdvectParticles);     advectParticles(dt); }
+    { ScopedStage s(t, Stage::FluidSdf);            buildFluidSdf(); }
+    { ScopedStage s(t, Stage::ParticlesToGrid);     particlesToGrid(dt); }
+    { ScopedStage s(t, Stage::Pressure);            solvePressure(dt, stats); }
+    { ScopedStage s(t, Stage::ExtrapolateVelocity); extrapolateVelocity(); }
+    { ScopedStage s(t, Stage::GridToParticles);     gridToParticles(stats); }
+
+    time_ += dt;
+    lastDt_ = dt;
+    ++step_;
+    stats.step = step_;
+    stats.time = time_;
+    stats.dt = dt;
+    stats.limit = ts.limit;
+    stats.particles = particles_.size();
+    stats.fluidCells = cells_ ? cells_->size() : 0;
+    stats.volume = fluidVolume();
+    stats.kineticEnergy = kineticEnergy();
+    stats.maxSpeed = maxParticleSpeed();
+    return stats;
+}
+
+// 1. Static analytic colliders do not move; what this stage rebuilds is the region the
+// substep works on (the band around the particles) and the solid face fractions on it.
+void Simulation::updateColliders() {
+    buildBand();
+    weights_ = computeFaceWeights(geometry_, solids_, *band_);
+}
+
+// 2. Advect in last substep's divergence-free, extrapolated velocity; then sort.
+void Simulation::advectParticles(double dt) {
+    capillary::advectParticles(geometry_, u_, solids_, dt, particles_);
+    bins_.emplace(ParticleBins::build(geometry_, particles_));
+}
+
+// 3. Fluid SDF from the particles.
+void Simulation::buildFluidSdf() { phi_ = capillary::buildFluidSdf(geometry_, particles_, sdfParams_); }
+
+// 6. Particle→grid transfer (faces no particle reaches filled from their neighbours),
+// then gravity on every face.
+void Simulation::particlesToGrid(double dt) {
+    u_ = MacVelocity::create(geometry_, *band_);
+    capillary::particlesToGrid(geometry_, particles_, *bins_, scene_.solver.transfer, u_, mass_);
+    fillEmptyFaces(mass_, bandLayers_ + 1, u_);
+    uOld_ = u_.deepCopy();
+    for (int a = 0; a < 3; ++a) {
+        const float dv = float(scene_.gravity[size_t(a)] * dt);
+        if (dv == 0.f) continue;
+        openvdb::tree::LeafManager<openvdb::FloatTree> leaves(u_.comp[a]->tree());
+        leaves.foreach([dv](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
+            for (auto it = leaf.beginValueOn(); it; ++it) it.setValue(it.getValue() + dv);
+        });
+    }
+}
+
+// 8. Variational pressure projection.
+void Simulation::solvePressure(double dt, SubstepStats& stats) {
+    cells_ = std::make_unique<FluidCellIndex>(
+        FluidCellIndex::build(geometry_, *phi_, weights_, *band_));
+    PressureInputs in;
+    in.geometry = &geometry_;
+    in.phi = phi_.get();
+    in.faceWeights = &weights_;
+    in.solids = &solids_;
+    in.cells = cells_.get();
+    in.density = scene_.fluid.density;
+    in.dt = dt;
+    in.solve.rtol = scene_.solver.pressureRtol;
+    const openvdb::FloatGrid::Ptr target = densityCorrectionDivergence(
+        geometry_, *phi_, mass_, *band_, scene_.solver.particlesPerCell,
+        scene_.solver.densityCorrection, dt);
+    in.targetDivergence = target.get();
+    PressureResult r = projectPressure(in, u_);
+    pressure_ = r.pressure;
+    stats.pressureIterations = r.solve.iterations;
+    stats.pressureResidual = r.solve.residual;
+}
+
+// 9. Velocity into the air band and the solids.
+void Simulation::extrapolateVelocity() {
+    capillary::extrapolateVelocity(geometry_, solids_, weights_, *cells_, mass_, bandLayers_ + 1,
+                                   u_);
+}
+
+// 10. Grid→particle transfer, then reseeding.
+void Simulation::gridToParticles(SubstepStats& stats) {
+    capillary::gridToParticles(geometry_, u_, uOld_, scene_.solver.transfer,
+                               scene_.solver.flipRatio, particles_);
+    const ReseedCounts rc = reseedParticles(
+        geometry_, *bins_, *phi_, *band_, u_, solids_, scene_.solver.transfer,
+        scene_.solver.particlesPerCell, scene_.solver.minParticlesPerCell,
+        scene_.solver.maxParticlesPerCell, uint64_t(step_), particles_);
+    stats.reseedAdded = rc.added;
+    stats.reseedRemoved = rc.removed;
+}
+
+void Simulation::buildBand() {
+    band_ = openvdb::MaskGrid::create(false);
+    band_->setTransform(geometry_.transform());
+    auto acc = band_->getAccessor();
+    for (const openvdb::Vec3f& x : particles_.position)
+        acc.setValueOn(geometry_.cellOf(openvdb::Vec3d(x)));
+    openvdb::tools::dilateActiveValues(band_->tree(), bandLayers_,
+                                       openvdb::tools::NN_FACE_EDGE_VERTEX,
+                                       openvdb::tools::IGNORE_TILES);
+    // Domain cells plus the layer of upper wall faces (voxel index = cell count).
+    const openvdb::Coord& n = geometry_.cells();
+    band_->tree().clip(openvdb::CoordBBox(openvdb::Coord(0), n));
+    // Every loop of the substep walks leaf voxels: no active tiles may hide cells.
+    band_->tree().voxelizeActiveTiles();
+}
+
+double Simulation::fluidVolume() const {
+    if (!phi_ || !band_) return 0;
+    const double dx = geometry_.dx();
+    double cells = 0;
+    auto acc = phi_->getConstAccessor();
+    for (auto it = band_->cbeginValueOn(); it; ++it) {
+        if (!geometry_.insideDomain(it.getCoord())) continue;
+        cells += std::clamp(0.5 - acc.getValue(it.getCoord()) / dx, 0.0, 1.0);
+    }
+    return cells * dx * dx * dx;
+}
+
+double Simulation::maxParticleSpeed() const {
+    double m = 0;
+    for (const auto& v : particles_.velocity) m = std::max(m, double(v.length()));
+    return m;
+}
+
+double Simulation::kineticEnergy() const {
+    const double dx = geometry_.dx();
+    const double mass = scene_.fluid.density * dx * dx * dx / scene_.solver.particlesPerCell;
+    double e = 0;
+    for (const auto& v : particles_.velocity) e += 0.5 * mass * v.lengthSqr();
+    return e;
+}
+
+}  // namespace capillary

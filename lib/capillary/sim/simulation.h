@@ -1,0 +1,101 @@
+// capillary/sim/simulation.h — the state of a run and one substep as DESIGN's stages.
+//
+//   Simulation sim(scene);
+//   while (sim.time() < end) {
+//       TimeStep ts = sim.nextTimeStep(timeToFrame);
+//       SubstepStats s = sim.substep(ts);
+//   }
+//
+// Stages not built yet (contact angle, curvature, viscosity) arrive with their issues
+// and take their places in substep() between the ones here.
+#pragma once
+
+#include "capillary/core/scene.h"
+#include "capillary/core/stage_timer.h"
+#include "capillary/geometry/solid_set.h"
+#include "capillary/grid/fluid_cell_index.h"
+#include "capillary/grid/grid_geometry.h"
+#include "capillary/grid/mac_velocity.h"
+#include "capillary/levelset/fluid_sdf.h"
+#include "capillary/particles/particle_bins.h"
+#include "capillary/particles/particles.h"
+#include "capillary/sim/time_step.h"
+#include "capillary/solvers/linear_solve.h"
+
+#include <memory>
+#include <optional>
+
+namespace capillary {
+
+struct SubstepStats {
+    int64_t step = 0;
+    double time = 0, dt = 0;
+    StepLimit limit = StepLimit::Cfl;
+    size_t particles = 0;
+    int64_t fluidCells = 0;
+    double volume = 0;          // m³, from φf (see Simulation::fluidVolume)
+    double kineticEnergy = 0;   // J, Σ ½ m_p |v_p|²
+    double maxSpeed = 0;        // m/s over particles
+    int pressureIterations = 0;
+    double pressureResidual = 0;
+    int viscosityIterations = 0;  // 0 until the viscosity stage lands
+    size_t reseedAdded = 0, reseedRemoved = 0;
+    StageTimes seconds;
+};
+
+class Simulation {
+public:
+    explicit Simulation(const Scene& scene);
+
+    TimeStep nextTimeStep(double timeToFrame) const;
+    SubstepStats substep(const TimeStep& ts);
+
+    double time() const { return time_; }
+    int64_t step() const { return step_; }
+    const Scene& scene() const { return scene_; }
+    const GridGeometry& geometry() const { return geometry_; }
+    const Particles& particles() const { return particles_; }
+    Particles& particles() { return particles_; }
+    const SolidSet& solids() const { return solids_; }
+    const openvdb::FloatGrid& fluidSdf() const { return *phi_; }
+    const MacVelocity& velocity() const { return u_; }
+    // Diagnostics for tests: the pressure inputs of the last substep.
+    const FluidCellIndex& fluidCells() const { return *cells_; }
+    const std::array<openvdb::FloatGrid::Ptr, 3>& faceWeights() const { return weights_; }
+    openvdb::FloatGrid::ConstPtr pressure() const { return pressure_; }
+    double lastDt() const { return lastDt_; }
+
+    double fluidVolume() const;       // Σ clamp(½ − φf/dx, 0, 1) dx³ over domain cells
+    double maxParticleSpeed() const;
+    double kineticEnergy() const;     // Σ ½ (ρ dx³ / particles_per_cell) |v|²
+
+private:
+    // The stages, in order.
+    void updateColliders();
+    void advectParticles(double dt);
+    void buildFluidSdf();
+    void particlesToGrid(double dt);
+    void solvePressure(double dt, SubstepStats& stats);
+    void extrapolateVelocity();
+    void gridToParticles(SubstepStats& stats);
+
+    void buildBand();
+
+    Scene scene_;
+    GridGeometry geometry_;
+    SolidSet solids_;
+    FluidSdfParams sdfParams_;
+    Particles particles_;
+    std::optional<ParticleBins> bins_;
+    openvdb::MaskGrid::Ptr band_;
+    std::array<openvdb::FloatGrid::Ptr, 3> weights_;
+    openvdb::FloatGrid::Ptr phi_;
+    MacVelocity u_, uOld_, mass_;
+    std::unique_ptr<FluidCellIndex> cells_;
+    openvdb::FloatGrid::Ptr pressure_;
+    double time_ = 0, lastDt_ = 0;
+    int64_t step_ = 0;
+    int bandLayers_ = 4;
+};
+
+}  // namespace capillary

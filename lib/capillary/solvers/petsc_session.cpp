@@ -1,0 +1,44 @@
+#include "capillary/solvers/petsc_session.h"
+
+#include "capillary/core/error.h"
+
+#include <fmt/format.h>
+
+namespace capillary {
+
+void petscCheck(PetscErrorCode code, const char* what) {
+    if (code == 0) return;
+    const char* text = nullptr;
+    PetscErrorMessage(code, &text, nullptr);
+    throw Error("PETSc", fmt::format("{} failed with error {} ({})", what, int(code),
+                                     text ? text : "unknown"));
+}
+
+PetscSession::PetscSession(int& argc, char**& argv) {
+    CAPILLARY_PETSC(PetscInitialize(&argc, &argv, nullptr, nullptr));
+}
+
+PetscSession::PetscSession(const std::vector<std::string>& options) : storage_(options) {
+    storage_.insert(storage_.begin(), "capillary");
+    for (auto& s : storage_) argv_.push_back(s.data());
+    argv_.push_back(nullptr);
+    int argc = int(storage_.size());
+    char** argv = argv_.data();
+    CAPILLARY_PETSC(PetscInitialize(&argc, &argv, nullptr, nullptr));
+}
+
+PetscSession::~PetscSession() { PetscFinalize(); }
+
+int PetscSession::rank() {
+    PetscMPIInt r = 0;
+    MPI_Comm_rank(PETSC_COMM_WORLD, &r);
+    return r;
+}
+
+int PetscSession::size() {
+    PetscMPIInt s = 1;
+    MPI_Comm_size(PETSC_COMM_WORLD, &s);
+    return s;
+}
+
+}  // namespace capillary

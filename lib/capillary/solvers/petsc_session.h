@@ -1,0 +1,40 @@
+// capillary/solvers/petsc_session.h — PETSc/MPI initialisation for a program's lifetime.
+//
+//   int main(int argc, char** argv) {
+//       capillary::PetscSession petsc(argc, argv);   // PetscInitialize … PetscFinalize
+//
+// Command-line arguments starting with '-' that are not the driver's own are PETSc
+// options (e.g. -pressure_ksp_monitor, -pressure_pc_type gamg, -log_view); the driver
+// passes them through here.
+#pragma once
+
+#include <petscsys.h>
+
+#include <string>
+#include <vector>
+
+namespace capillary {
+
+class PetscSession {
+public:
+    PetscSession(int& argc, char**& argv);
+    // For tests and drivers that hand PETSc an explicit option list.
+    explicit PetscSession(const std::vector<std::string>& options);
+    ~PetscSession();
+    PetscSession(const PetscSession&) = delete;
+    PetscSession& operator=(const PetscSession&) = delete;
+
+    static int rank();
+    static int size();
+
+private:
+    std::vector<std::string> storage_;
+    std::vector<char*> argv_;
+};
+
+// Throws capillary::Error (naming `what`) when a PETSc call returns an error code.
+void petscCheck(PetscErrorCode code, const char* what);
+
+}  // namespace capillary
+
+#define CAPILLARY_PETSC(call) ::capillary::petscCheck((call), #call)

@@ -1,0 +1,223 @@
+#include "capillary/solvers/pressure_projection.h"
+
+#include "capillary/core/error.h"
+#include "capillary/solvers/petsc_session.h"
+
+#include <openvdb/tree/LeafManager.h>
+#include <petscmat.h>
+#include <tbb/parallel_for.h>
+
+#include <vector>
+
+namespace capillary {
+
+namespace {
+
+struct Row {
+    int64_t row = -1;
+    int n = 0;
+    PetscInt cols[7];
+    PetscScalar vals[7];
+    double rhs = 0;
+    bool touchesAir = false;
+};
+
+// The (up to) seven entries and right-hand side of equation (1) for fluid cell c.
+Row assembleRow(const PressureInputs& in, const FluidCellIndex::Reader& rows,
+                const std::array<openvdb::FloatGrid::ConstAccessor, 3>& w,
+                const std::array<openvdb::FloatGrid::ConstAccessor, 3>& u,
+                const openvdb::FloatGrid::ConstAccessor& phi, const openvdb::Coord& c,
+                int64_t row) {
+    const GridGeometry& g = *in.geometry;
+    const double scale = in.density * g.dx() / in.dt;
+    const double pInterface = 0;  // p_Γ; surface tension supplies σκ here
+    Row r;
+    r.row = row;
+    double diag = 0, flux = 0;
+    const double phiC = phi.getValue(c);
+    for (int a = 0; a < 3; ++a)
+        for (int side = 0; side < 2; ++side) {
+            openvdb::Coord face = c, nb = c;
+            if (side == 1) face[a] += 1;
+            nb[a] += side == 1 ? 1 : -1;
+            const double sign = side == 1 ? 1.0 : -1.0;  // n_f·e_a
+            const double wf = w[a].getValue(face);
+            const double us = in.solids->velocity(g.faceCenter(face, a))[a];
+            flux += sign * (wf * u[a].getValue(face) + (1 - wf) * us);
+            if (wf <= 0) continue;
+            const int j = rows.row(nb);
+            if (j >= 0) {
+                diag += wf;
+                r.cols[r.n] = j;
+                r.vals[r.n++] = -wf;
+            } else {
+                const double theta = ghostFraction(phiC, std::max(0.0, double(phi.getValue(nb))));
+                diag += wf / theta;
+                r.rhs += wf / theta * pInterface;
+                r.touchesAir = true;
+            }
+        }
+    r.cols[r.n] = row;
+    r.vals[r.n++] = diag;
+    const double target = in.targetDivergence ? in.targetDivergence->tree().getValue(c) : 0.0;
+    r.rhs += -scale * (flux - target * g.dx());
+    return r;
+}
+
+}  // namespace
+
+PressureResult projectPressure(const PressureInputs& in, MacVelocity& u) {
+    const GridGeometry& g = *in.geometry;
+    const FluidCellIndex& cells = *in.cells;
+    PressureResult result;
+    result.rows = cells.size();
+    result.pressure = openvdb::FloatGrid::create(0.f);
+    result.pressure->setTransform(g.transform());
+    result.pressure->setName("pressure");
+    if (cells.size() == 0) return result;
+
+    const PetscInt N = PetscInt(cells.size());
+    PetscInt nLocal = PETSC_DECIDE, nGlobal = N;
+    CAPILLARY_PETSC(PetscSplitOwnership(PETSC_COMM_WORLD, &nLocal, &nGlobal));
+    PetscInt rStart = 0;
+    CAPILLARY_PETSC(MPI_Scan(&nLocal, &rStart, 1, MPIU_INT, MPI_SUM, PETSC_COMM_WORLD));
+    rStart -= nLocal;
+    const PetscInt rEnd = rStart + nLocal;
+
+    // Assemble this rank's rows in parallel over leaves of the index grid.
+    std::vector<Row> local(static_cast<size_t>(nLocal));
+    openvdb::tree::LeafManager<const openvdb::Int32Tree> leaves(cells.rows().tree());
+    tbb::parallel_for(leaves.leafRange(), [&](const auto& range) {
+        FluidCellIndex::Reader rows = cells.reader();
+        std::array<openvdb::FloatGrid::ConstAccessor, 3> w{(*in.faceWeights)[0]->getConstAccessor(),
+                                                          (*in.faceWeights)[1]->getConstAccessor(),
+                                                          (*in.faceWeights)[2]->getConstAccessor()};
+        std::array<openvdb::FloatGrid::ConstAccessor, 3> uAcc{
+            u.comp[0]->getConstAccessor(), u.comp[1]->getConstAccessor(),
+            u.comp[2]->getConstAccessor()};
+        auto phi = in.phi->getConstAccessor();
+        for (auto leaf = range.begin(); leaf; ++leaf)
+            for (auto it = leaf->cbeginValueOn(); it; ++it) {
+                const int row = it.getValue();
+                if (row < rStart || row >= rEnd) continue;
+                local[size_t(row - rStart)] = assembleRow(in, rows, w, uAcc, phi, it.getCoord(), row);
+            }
+    });
+
+    Mat A;
+    Vec b, x;
+    CAPILLARY_PETSC(MatCreateAIJ(PETSC_COMM_WORLD, nLocal, nLocal, N, N, 7, nullptr, 6, nullptr, &A));
+    CAPILLARY_PETSC(MatSetOption(A, MAT_SPD, PETSC_TRUE));
+    CAPILLARY_PETSC(MatCreateVecs(A, &x, &b));
+    int touchesAir = 0;
+    for (const Row& r : local) {
+        const PetscInt row = PetscInt(r.row);
+        CAPILLARY_PETSC(MatSetValues(A, 1, &row, r.n, r.cols, r.vals, INSERT_VALUES));
+        CAPILLARY_PETSC(VecSetValue(b, row, r.rhs, INSERT_VALUES));
+        touchesAir |= r.touchesAir;
+    }
+    CAPILLARY_PETSC(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
+    CAPILLARY_PETSC(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
+    CAPILLARY_PETSC(VecAssemblyBegin(b));
+    CAPILLARY_PETSC(VecAssemblyEnd(b));
+    int anyAir = 0;
+    MPI_Allreduce(&touchesAir, &anyAir, 1, MPI_INT, MPI_MAX, PETSC_COMM_WORLD);
+    MatNullSpace nullspace = nullptr;
+    if (!anyAir) {  // closed container, completely full: p is defined up to a constant
+        CAPILLARY_PETSC(MatNullSpaceCreate(PETSC_COMM_WORLD, PETSC_TRUE, 0, nullptr, &nullspace));
+        CAPILLARY_PETSC(MatSetNullSpace(A, nullspace));
+        CAPILLARY_PETSC(MatNullSpaceRemove(nullspace, b));
+    }
+
+    result.solve = solveSpd(A, b, x, in.solve);
+
+    // Every rank needs p on all cells for the velocity update (replicated state).
+    VecScatter toAll;
+    Vec xAll;
+    CAPILLARY_PETSC(VecScatterCreateToAll(x, &toAll, &xAll));
+    CAPILLARY_PETSC(VecScatterBegin(toAll, x, xAll, INSERT_VALUES, SCATTER_FORWARD));
+    CAPILLARY_PETSC(VecScatterEnd(toAll, x, xAll, INSERT_VALUES, SCATTER_FORWARD));
+    const PetscScalar* p = nullptr;
+    CAPILLARY_PETSC(VecGetArrayRead(xAll, &p));
+
+    // Pressure grid on the index topology.
+    result.pressure->tree().topologyUnion(cells.rows().tree());
+    {
+        openvdb::tree::LeafManager<openvdb::FloatTree> pl(result.pressure->tree());
+        pl.foreach([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
+            FluidCellIndex::Reader rows = cells.reader();
+            for (auto it = leaf.beginValueOn(); it; ++it) {
+                const int row = rows.row(it.getCoord());
+                if (row >= 0) it.setValue(float(p[row]));
+                else leaf.setValueOff(it.pos(), 0.f);
+            }
+        });
+    }
+
+    // (2) velocity update.
+    const double k = in.dt / (in.density * g.dx());
+    const double pInterface = 0;
+    for (int a = 0; a < 3; ++a) {
+        openvdb::tree::LeafManager<openvdb::FloatTree> ul(u.comp[a]->tree());
+        ul.foreach([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
+            FluidCellIndex::Reader rows = cells.reader();
+            auto w = (*in.faceWeights)[a]->getConstAccessor();
+            auto phi = in.phi->getConstAccessor();
+            for (auto it = leaf.beginValueOn(); it; ++it) {
+                const openvdb::Coord hi = it.getCoord();
+                if (w.getValue(hi) <= 0) continue;
+                openvdb::Coord lo = hi;
+                lo[a] -= 1;
+                const int rl = rows.row(lo), rh = rows.row(hi);
+                if (rl < 0 && rh < 0) continue;
+                double grad;
+                if (rl >= 0 && rh >= 0) grad = p[rh] - p[rl];
+                else if (rl >= 0)
+                    grad = (pInterface - p[rl]) /
+                           ghostFraction(phi.getValue(lo), std::max(0.f, phi.getValue(hi)));
+                else
+                    grad = (p[rh] - pInterface) /
+                           ghostFraction(phi.getValue(hi), std::max(0.f, phi.getValue(lo)));
+                it.setValue(float(it.getValue() - k * grad));
+            }
+        });
+    }
+
+    CAPILLARY_PETSC(VecRestoreArrayRead(xAll, &p));
+    VecScatterDestroy(&toAll);
+    VecDestroy(&xAll);
+    if (nullspace) MatNullSpaceDestroy(&nullspace);
+    VecDestroy(&x);
+    VecDestroy(&b);
+    MatDestroy(&A);
+    return result;
+}
+
+double maxFluidDivergence(const PressureInputs& in, const MacVelocity& u) {
+    const GridGeometry& g = *in.geometry;
+    double maxDiv = 0;
+    FluidCellIndex::Reader rows = in.cells->reader();
+    std::array<openvdb::FloatGrid::ConstAccessor, 3> w{(*in.faceWeights)[0]->getConstAccessor(),
+                                                      (*in.faceWeights)[1]->getConstAccessor(),
+                                                      (*in.faceWeights)[2]->getConstAccessor()};
+    std::array<openvdb::FloatGrid::ConstAccessor, 3> uAcc{
+        u.comp[0]->getConstAccessor(), u.comp[1]->getConstAccessor(), u.comp[2]->getConstAccessor()};
+    for (auto it = in.cells->rows().cbeginValueOn(); it; ++it) {
+        if (it.getValue() < 0) continue;
+        const openvdb::Coord c = it.getCoord();
+        double flux = 0;
+        for (int a = 0; a < 3; ++a)
+            for (int side = 0; side < 2; ++side) {
+                openvdb::Coord face = c;
+                if (side == 1) face[a] += 1;
+                const double sign = side == 1 ? 1.0 : -1.0;
+                const double wf = w[a].getValue(face);
+                const double us = in.solids->velocity(g.faceCenter(face, a))[a];
+                flux += sign * (wf * uAcc[a].getValue(face) + (1 - wf) * us);
+            }
+        maxDiv = std::max(maxDiv, std::abs(flux) / g.dx());
+    }
+    return maxDiv;
+}
+
+}  // namespace capillary
