@@ -13,11 +13,11 @@ endif()
 set(capfoam_work ${CMAKE_CURRENT_BINARY_DIR}/work)
 set(capfoam_env "WM_PROJECT_DIR=/usr/share/openfoam;FOAM_ETC=/usr/share/openfoam/etc;CAPFOAM_TEST_WORK=${capfoam_work}/metrics")
 
-# CASE[:VARIANT] — every case's default variant, and each variant that switches the
-# contact-angle model (the angle variants only change a number).
+# CASE[:VARIANT] — every case's default variant, each variant that switches the
+# contact-angle model or the mesh (the angle variants only change a number).
 set(capfoam_smoke
   capillary-rise capillary-rise:dynamic
-  sessile-drop sessile-drop:theta60-dynamic
+  sessile-drop sessile-drop:theta60-dynamic sessile-drop:theta60-wedge
   static-drop oscillating-drop
   inclined-drop inclined-drop:dynamic)
 foreach(spec IN LISTS capfoam_smoke)

@@ -3,7 +3,8 @@
 
 For theta in {30, 60, 90, 120} deg and base radius a = 1 mm, a cap is written
   (a) as capillary output: a .vdb file with the level set `surface` (dx = 100 um), and
-  (b) as OpenFOAM output: the sessile-drop wedge mesh (dx = 40 um) with exact alpha,
+  (b) as OpenFOAM output: the sessile-drop wedge mesh (variant theta60-wedge, dx = 40 um)
+      with exact alpha,
 and read back by the same readers the comparison uses.  Tolerances:
   spherical-cap angle +-1 deg; near-wall angle +-1.5 deg; base radius (cap fit and near
   wall) and height +-1 %; volume +-5 % (level set: voxel fractions from the distance)
@@ -69,7 +70,7 @@ class FoamCaps(CapChecks, unittest.TestCase):
 
     def test_caps(self):
         work = work_dir()
-        case = Case("sessile-drop", "theta60")
+        case = Case("sessile-drop", "theta60-wedge")
         for theta in ANGLES:
             with self.subTest(theta=theta):
                 d = synthetic.write_foam_cap(case, work / f"theta{theta}", theta, A)

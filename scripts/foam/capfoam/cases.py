@@ -8,12 +8,16 @@ A case.json says what the tooling needs to know about a case beyond its input fi
    "geometry": {"wall_point": [..], "wall_normal": [..], "axis_point": [..],
                 "openfoam_axisymmetric": true, "wedge_degrees": 5, ...},
    "default_variant": "theta60",
-   "variants": {"theta30": {"physics": {...}, "openfoam": {caseParameters key: value},
+   "variants": {"theta30": {"physics": {...}, "geometry": {...},
+                            "openfoam": {caseParameters key: value},
+                            "openfoam_files": {"system/blockMeshDict": "system/blockMeshDict.wedge"},
                             "capillary": {scene key.path: value}}, ...},
    "openfoam": {"full_run": "what the full run is"}}
 
-A variant's "physics" overrides the case's, its "openfoam" entries are written into the
-work copy's system/caseParameters, its "capillary" entries become --set overrides.
+A variant's "physics" and "geometry" override the case's (merged key by key), its
+"openfoam" entries are written into the work copy's system/caseParameters, its
+"openfoam_files" replace files of the copy (destination: source, both in openfoam/), its
+"capillary" entries become --set overrides.
 """
 import json
 import os
@@ -55,8 +59,9 @@ class Case:
         v = variants.get(self.variant, {}) if self.variant else {}
         self.kind = self.spec["kind"]
         self.physics = {**self.spec.get("physics", {}), **v.get("physics", {})}
-        self.geometry = {**self.spec.get("geometry", {}), **v.get("geometry", {})}
+        self.geometry = _merge(self.spec.get("geometry", {}), v.get("geometry", {}))
         self.openfoam_params = dict(v.get("openfoam", {}))
+        self.openfoam_files = dict(v.get("openfoam_files", {}))
         self.capillary_sets = dict(v.get("capillary", {}))
 
     @property
@@ -69,6 +74,14 @@ class Case:
     def work_dir(self, work_root):
         """Work folder of this case+variant: WORK/<case>[-<variant>]/ (openfoam/ and capillary/ inside)."""
         return pathlib.Path(work_root).resolve() / self.label
+
+
+def _merge(base, over):
+    """base with over's entries, sub-dictionaries merged key by key."""
+    out = dict(base)
+    for k, v in over.items():
+        out[k] = _merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
+    return out
 
 
 def default_work_root():

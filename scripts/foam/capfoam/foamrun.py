@@ -4,8 +4,9 @@
 
 1. copy cases/<name>/openfoam/ to WORK/<case>-<variant>/openfoam/ (a clean copy: an old
    copy is removed first);
-2. write the variant's parameters into the copy's system/caseParameters with
-   foamDictionary (every other dictionary #includes that file);
+2. replace the files the variant names (e.g. system/blockMeshDict by
+   system/blockMeshDict.wedge) and write its parameters into the copy's
+   system/caseParameters with foamDictionary (every other dictionary #includes it);
 3. smoke mode (steps = N): stop after N time steps (writeControl timeStep, writeInterval
    N, stopAt nextWrite) — the same solver set-up as the full run, just shorter;
 4. run the copy's Allrun [NP] (blockMesh, checkMesh, initial field, interFoam, with
@@ -34,6 +35,8 @@ def prepare(case, work_root, steps=None, params=None):
         shutil.rmtree(dest)
     dest.parent.mkdir(parents=True, exist_ok=True)
     shutil.copytree(case.dir / "openfoam", dest)
+    for target, source in case.openfoam_files.items():
+        shutil.copyfile(dest / source, dest / target)
     for key, value in {**case.openfoam_params, **(params or {})}.items():
         foam_dict_set(dest / "system" / "caseParameters", key, value, env)
     if steps:

@@ -50,8 +50,10 @@ def whole_periods(t, s):
     """(t0, t1) spanning whole oscillation periods of s in the second half of the run
     (between zero crossings of s - mean an even number of half-periods apart), or the
     last quarter when s does not oscillate there."""
-    half = t >= 0.5 * t[-1]
-    th, sh = t[half], s[half] - np.nanmean(s[half])
+    half = (t >= 0.5 * t[-1]) & np.isfinite(s)
+    if half.sum() < 4:
+        return float(0.75 * t[-1]), float(t[-1])
+    th, sh = t[half], s[half] - s[half].mean()
     idx = np.nonzero(np.sign(sh[:-1]) * np.sign(sh[1:]) < 0)[0]
     if idx.size >= 3:
         k = idx.size - 1 if (idx.size - 1) % 2 == 0 else idx.size - 2
@@ -62,7 +64,7 @@ def whole_periods(t, s):
 def _time_mean(t, v):
     ok = np.isfinite(v)
     if ok.sum() < 2:
-        return float(np.nanmean(v)) if ok.any() else math.nan
+        return float(v[ok][0]) if ok.any() else math.nan
     return float(np.trapz(v[ok], t[ok]) / (t[ok][-1] - t[ok][0]))
 
 

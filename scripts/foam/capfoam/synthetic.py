@@ -7,8 +7,8 @@ plate of the sphere of radius R = a / sin(theta) centred at (0, hc, 0), hc = -R 
                                          sphere's signed distance (negative inside), as
                                          the contact-angle extrapolation continues it
                                          into the solid;
-  write_foam_cap(case, work, theta, a)   OpenFOAM's: a work copy of the sessile-drop case
-                                         (blockMesh), alpha.water = exact cell fractions
+  write_foam_cap(case, work, theta, a)   OpenFOAM's: a work copy of the sessile-drop wedge
+                                         case (blockMesh), alpha.water = exact cell fractions
                                          of the sphere (setAlphaField, isoCutCell) and on
                                          the plate patch the exact face fractions
                                          (min(a, r1)^2 - r0^2) / (r1^2 - r0^2) of each
@@ -58,7 +58,8 @@ def _patch_face_centres(case_dir, patch):
 
 
 def write_foam_cap(case, work_root, theta, a):
-    """-> the OpenFOAM case folder holding the cap at time 0 (case: the sessile-drop Case)."""
+    """-> the OpenFOAM case folder holding the cap at time 0 (case: a sessile-drop wedge Case,
+    e.g. Case("sessile-drop", "theta60-wedge"): the face fractions assume annular faces)."""
     env = foam_env()
     R, hc = cap_sphere(theta, a)
     d = foamrun.prepare(case, work_root, params={"contactModel": "fixedValue", "dropRadius": R})
