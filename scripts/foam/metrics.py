@@ -32,15 +32,17 @@ def capillary_fps(cap_dir):
 def compute(case, side, folder, fps=None):
     folder = pathlib.Path(folder)
     rec = folder / "run.json"
-    wall = None
+    wall = cpu = None
     if rec.is_file():
         doc = json.loads(rec.read_text())
         wall = doc.get("wall_seconds") or doc.get("totals", {}).get("wall_seconds")
+        cpu = doc.get("interfoam_cpu_seconds") or doc.get("totals", {}).get("cpu_seconds")
     if side == "openfoam":
         series = S.openfoam_series(case, folder)
     else:
         series = S.capillary_series(case, folder, fps or capillary_fps(folder) or case.spec.get("capillary_fps", 24))
-    return S.write_metrics(case, series, folder / "metrics.json", wall_seconds=wall, side=side)
+    return S.write_metrics(case, series, folder / "metrics.json", wall_seconds=wall, side=side,
+                           cpu_seconds=cpu)
 
 
 def main():

@@ -49,7 +49,8 @@ def main():
         if not args.steps and not args.no_metrics:
             from capfoam.series import openfoam_series, write_metrics
             out = write_metrics(case, openfoam_series(case, dest), dest / "metrics.json",
-                                wall_seconds=record["wall_seconds"])
+                                wall_seconds=record["wall_seconds"],
+                                cpu_seconds=record.get("interfoam_cpu_seconds"))
             print(f"run_openfoam: metrics in {out}")
     return 0
 

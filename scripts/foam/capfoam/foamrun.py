@@ -11,9 +11,12 @@
    N, stopAt nextWrite) — the same solver set-up as the full run, just shorter;
 4. run the copy's Allrun [NP] (blockMesh, checkMesh, initial field, interFoam, with
    decomposePar/mpiexec/reconstructPar when NP > 1) and time it;
-5. write openfoam/run.json: case, variant, parameters, np, steps, wall_seconds, status.
+5. write openfoam/run.json: case, variant, parameters, np, steps, wall_seconds (all of
+   Allrun), interFoam's own CPU and clock seconds, status.
 """
 import json
+import pathlib
+import re
 import shutil
 import subprocess
 import time
@@ -24,6 +27,18 @@ from .cases import check_outside_cases, foam_env
 def foam_dict_set(path, entry, value, env):
     subprocess.run(["foamDictionary", "-entry", entry, "-set", str(value), str(path)],
                    check=True, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+
+
+def interfoam_times(dest):
+    """interFoam's own last 'ExecutionTime = CPU s  ClockTime = wall s' line of log.interFoam
+    (the CPU time tells the solver's cost apart from a busy machine's)."""
+    log = pathlib.Path(dest) / "log.interFoam"
+    found = re.findall(r"^ExecutionTime = ([0-9.eE+-]+) s\s+ClockTime = ([0-9.eE+-]+) s",
+                       log.read_text() if log.is_file() else "", flags=re.M)
+    if not found:
+        return {}
+    cpu, clock = found[-1]
+    return {"interfoam_cpu_seconds": float(cpu), "interfoam_clock_seconds": float(clock)}
 
 
 def prepare(case, work_root, steps=None, params=None):
@@ -60,6 +75,7 @@ def run_openfoam(case, work_root, np=1, steps=None, params=None, quiet=False):
     proc = subprocess.run(["./Allrun", str(np)], cwd=dest, env=foam_env(),
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     record["wall_seconds"] = round(time.monotonic() - t0, 2)
+    record.update(interfoam_times(dest))
     record["status"] = "ok" if proc.returncode == 0 else "failed"
     record["output"] = proc.stdout[-4000:]
     (dest / "run.json").write_text(json.dumps(record, indent=2) + "\n")

@@ -27,7 +27,8 @@ The interface becomes a profile r(h).
    each symmetry plane ("mirror_normals") removed; height of the top H_top = max h.
    A free drop meshed whole measures from the plane through x_c ("plane_through_centroid").
 4. Laplace pressure dp = <p> over cells with f > 0.999 within R_eq/2 of the centroid
-   minus <p> over cells with f < 0.001 farther than 1.5 R_eq; R_eq from V.
+   minus <p> over cells with f < 0.001 farther than 1.5 R_eq (0 when there are none: a
+   free-surface solver's air is at p = 0); R_eq from V.
 5. Rise in a slot: mean column height above the column's base y0 (the reservoir's level)
        h_mean = sum_{cells in column, y > y0} f_i V_i / A      (A the column's cross-section);
    Jurin's law predicts h_mean exactly in 2-D.  Meniscus heights are above y0 too.
@@ -161,9 +162,11 @@ def laplace_pressure(snap, centroid, volume):
     d = np.linalg.norm(snap.centres - centroid, axis=1)
     inside = (snap.fraction > 0.999) & (d < 0.5 * R_eq)
     outside = (snap.fraction < 0.001) & (d > 1.5 * R_eq)
-    if not inside.any() or not outside.any():
+    if not inside.any():
         return math.nan
-    return float(snap.pressure[inside].mean() - snap.pressure[outside].mean())
+    # a free-surface solver (capillary) has no air cells: its air is at p = 0
+    p_out = snap.pressure[outside].mean() if outside.any() else 0.0
+    return float(snap.pressure[inside].mean() - p_out)
 
 
 def rise_metrics(snap, geom, side):

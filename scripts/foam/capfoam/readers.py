@@ -131,12 +131,14 @@ def read_vdb(path, time, grid_name="surface"):
     origin = np.array(grid.transform.indexToWorld((0, 0, 0)))
     centres = origin + ijk[keep] * dx
     pressure = None
-    try:                                           # optional: a `pressure` FloatGrid, if written
-        pgrid = vdb.read(str(path), "pressure")
-        acc = pgrid.getConstAccessor()
-        pressure = np.array([acc.getValue(tuple(int(c) for c in v)) for v in ijk[keep]])
+    try:                                           # optional: a `pressure` FloatGrid on the same
+        pgrid = vdb.read(str(path), "pressure")    # index space, if the solver writes one
     except Exception:  # noqa: BLE001 — no such grid in this file
-        pass
+        pgrid = None
+    if pgrid is not None:
+        parr = np.zeros(phi.shape, dtype=np.float32)
+        pgrid.copyToArray(parr, ijk=tuple(int(v) for v in lo))
+        pressure = parr.ravel()[keep].astype(float)
     return Snapshot(time=float(time), points=np.asarray(verts, dtype=float), centres=centres,
                     volumes=np.full(centres.shape[0], dx ** 3), fraction=frac[keep],
                     pressure=pressure)

@@ -51,7 +51,7 @@ TABLE = {
         ("radius, sphere fit", "mm", 1e3, ("final", "R"), "R"),
         ("volume", "mm^3", 1e9, ("final", "volume"), "volume"),
         ("largest speed (spurious current)", "m/s", 1, ("summary", "max_speed_overall"), None),
-        ("largest l = 2 amplitude |a2/a0|", "", 1, ("summary", "max_abs_p2_amplitude"), None),
+        ("largest l = 2 amplitude, abs(a2/a0)", "", 1, ("summary", "max_abs_p2_amplitude"), None),
         ("period of the l = 2 amplitude (sinusoid fit)", "ms", 1e3, ("summary", "period"), "period"),
         ("period of the l = 2 amplitude (zero crossings)", "ms", 1e3, ("summary", "period_zero_crossings"), "period"),
     ],
@@ -113,8 +113,11 @@ def table(entry):
     wc = cap.get("wall_seconds") if cap else None
     end_f = foam["summary"].get("end_time") if foam else None
     end_c = cap["summary"].get("end_time") if cap and cap.get("summary") else None
-    lines.append(f"| wall time [s] (simulated time [s]) | | "
-                 f"{_fmt(wf, 1)} ({_fmt(end_f, 1)}) | {_fmt(wc, 1)} ({_fmt(end_c, 1)}) |")
+    cf = foam.get("cpu_seconds") if foam else None
+    cc = cap.get("cpu_seconds") if cap else None
+    lines.append(f"| wall time [s] (solver CPU [s]; simulated time [s]) | | "
+                 f"{_fmt(wf, 1)} ({_fmt(cf, 1)}; {_fmt(end_f, 1)}) | "
+                 f"{_fmt(wc, 1)} ({_fmt(cc, 1)}; {_fmt(end_c, 1)}) |")
     return "\n".join(lines)
 
 
@@ -124,7 +127,7 @@ def reference_table(entry):
     rows = ["| metric | analytic | OpenFOAM interFoam v1912 |", "|---|---|---|"]
     for line in full[2:]:
         cells = [c.strip() for c in line.strip("|").split("|")]
-        if cells[2] not in ("—", "— (—)"):
+        if not cells[2].startswith("—"):
             rows.append(f"| {cells[0]} | {cells[1]} | {cells[2]} |")
     return "\n".join(rows)
 

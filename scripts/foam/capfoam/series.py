@@ -120,9 +120,9 @@ def summarise(case, series):
     return out
 
 
-def write_metrics(case, series, path, wall_seconds=None, side="openfoam", note=None):
+def write_metrics(case, series, path, wall_seconds=None, side="openfoam", note=None, cpu_seconds=None):
     doc = {"case": case.name, "variant": case.variant, "side": side,
-           "wall_seconds": wall_seconds, "analytic": analytic.expected(case),
+           "wall_seconds": wall_seconds, "cpu_seconds": cpu_seconds, "analytic": analytic.expected(case),
            "summary": summarise(case, series), "series": list(series),
            "final_profile": getattr(series, "profile", None)}
     if note:
