@@ -238,7 +238,8 @@ def snapshot_metrics(kind, snap, geom, side):
 
 
 def shape_profile(kind, snap, geom, side, max_points=3000):
-    """The interface as 2-D points for shape plots: (r, h) of a drop (as steps 1-2 see it),
+    """The interface as 2-D points for shape plots: (r, h) of a drop (as steps 1-2 see it;
+    on an inclined plate the slice through the axis along the slope, downhill positive),
     (x, y - y0) of a meniscus."""
     g = {**geom, **geom.get(side, {})}
     if kind == "rise":
@@ -258,9 +259,11 @@ def shape_profile(kind, snap, geom, side, max_points=3000):
             p0 = c.copy()
         foot = np.asarray(g["axis_point"], dtype=float) if g.get("axisymmetric") else c - ((c - p0) @ n) * n
         u, v, q = profile(snap.points, p0, n, foot)
-        if "downhill" in g:                          # signed: downhill side positive
-            u = np.sign(q @ _unit(g["downhill"])) * u
         keep = v >= 0
+        if "downhill" in g:                          # a side view: the slice through the axis
+            d = _unit(g["downhill"])                 # along the slope, downhill positive
+            u = q @ d
+            keep &= np.abs(q @ np.cross(n, d)) <= g["dx"]
         u, v = u[keep], v[keep]
     if u.size > max_points:
         idx = np.linspace(0, u.size - 1, max_points).astype(int)

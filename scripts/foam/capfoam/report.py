@@ -181,7 +181,8 @@ def plots(entry, out_dir):
     if drawn:
         _analytic_shape(ax, case, ana)
         ax.set_aspect("equal")
-        ax.set_xlabel("r [mm]" if case.kind != "rise" else "x [mm]")
+        ax.set_xlabel("x [mm]" if case.kind == "rise" else
+                      "along the slope, downhill + [mm]" if "downhill" in case.geometry else "r [mm]")
         ax.set_ylabel("height [mm]")
         ax.set_title(f"{label}: last shapes")
         ax.grid(alpha=0.3)
