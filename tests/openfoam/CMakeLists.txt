@@ -1,7 +1,7 @@
 # OpenFOAM interFoam cross-check (issue 5): a smoke run of every case — blockMesh,
 # checkMesh and 5 interFoam time steps on a clean copy under this build tree — plus the
 # metric code's tests against analytic spherical caps.  Label: openfoam.
-#   ctest -L openfoam            (about half a minute in all on 2 cores)
+#   ctest -L openfoam            (about 50 s of CPU in all; 40 s to 2.5 min on 2 busy cores)
 # Needs Debian's openfoam (interFoam on PATH), python3-vtk9, python3-openvdb, numpy.
 find_program(CAPILLARY_INTERFOAM interFoam)
 set(CAPFOAM_PYTHON /usr/bin/python3)
@@ -45,9 +45,9 @@ set_tests_properties(openfoam_compare_smoke PROPERTIES LABELS openfoam TIMEOUT 1
   ENVIRONMENT "${capfoam_env}" FIXTURES_REQUIRED openfoam_static-drop_smoke_run)
 
 # decomposePar + mpiexec -np 2 + reconstructPar on one case.
-add_test(NAME openfoam_sessile-drop_smoke_np2
-  COMMAND ${CAPFOAM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/smoke_case.py sessile-drop --np 2 --work ${capfoam_work}/smoke-np2)
-set_tests_properties(openfoam_sessile-drop_smoke_np2 PROPERTIES LABELS openfoam TIMEOUT 120
+add_test(NAME openfoam_capillary-rise_smoke_np2
+  COMMAND ${CAPFOAM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/smoke_case.py capillary-rise --np 2 --work ${capfoam_work}/smoke-np2)
+set_tests_properties(openfoam_capillary-rise_smoke_np2 PROPERTIES LABELS openfoam TIMEOUT 120
   PROCESSORS 2 ENVIRONMENT "${capfoam_env}")
 
 add_test(NAME openfoam_metrics
