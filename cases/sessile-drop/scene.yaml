@@ -7,7 +7,7 @@
 # 120 deg variant needs its extension first.
 # The drop body is a sphere centred on the plate: the half inside the collider is not
 # fluid.  Equilibrium: the spherical cap of the hemisphere's volume (README.md).
-domain: {min: [-0.0026, -0.0003, -0.0026], max: [0.0026, 0.0020, 0.0026], dx: 1.0e-4}
+domain: {min: [-0.0026, -0.0003, -0.0026], max: [0.0026, 0.0026, 0.0026], dx: 1.0e-4}
 time: {end: 0.1, fps: 500}
 gravity: [0, 0, 0]
 fluid:
