@@ -8,9 +8,11 @@ if(CORE_TESTS)
     PROPERTIES LABELS core)
 endif()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/physics/CMakeLists.txt)
-  add_subdirectory(physics)
-endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/CMakeLists.txt)
-  add_subdirectory(openfoam)
-endif()
+# physics: solver tests with analytic answers; mpi: tests run under mpiexec with their
+# rank count; cli: the drivers' command-line behaviour; regression: small cases compared
+# with stored metrics; openfoam: the interFoam cases and the comparison tooling.
+foreach(area physics mpi cli regression openfoam)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()

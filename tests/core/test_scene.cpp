@@ -113,7 +113,7 @@ TEST(Scene, FillsEveryDefault) {
     EXPECT_EQ(s.solver.cfl, 1.0);
     EXPECT_EQ(s.solver.maxSubsteps, 1000);
     EXPECT_EQ(s.solver.particlesPerCell, 8);
-    EXPECT_EQ(s.solver.minParticlesPerCell, 3);
+    EXPECT_EQ(s.solver.minParticlesPerCell, 0);
     EXPECT_EQ(s.solver.maxParticlesPerCell, 16);
     EXPECT_EQ(s.solver.particleRadius, 1.0);
     EXPECT_EQ(s.solver.particleSearchRadius, 2.0);

@@ -113,11 +113,11 @@ TEST(SceneErrors, ValuesOutOfRange) {
         {kDomain + "solver:\n  max_particles_per_cell: 16\n  min_particles_per_cell: 20\n",
          "test.yaml:4: solver.min_particles_per_cell",
          "expected min_particles_per_cell <= max_particles_per_cell, found 20 > 16"},
-        {kDomain + "solver: {max_particles_per_cell: 2}\n",
-         "test.yaml:2: solver.max_particles_per_cell",
+        {kDomain + "solver: {min_particles_per_cell: 3, max_particles_per_cell: 2}\n",
+         "test.yaml:2: solver.min_particles_per_cell",
          "expected min_particles_per_cell <= max_particles_per_cell, found 3 > 2"},
         {kDomain + "solver: {particles_per_cell: 40}\n", "test.yaml:2: solver.particles_per_cell",
-         "expected a value within [min_particles_per_cell, max_particles_per_cell] = [3, 16], "
+         "expected a value within [min_particles_per_cell, max_particles_per_cell] = [0, 16], "
          "found 40"},
         {kDomain + "solver: {particle_search_radius: 0.5}\n",
          "test.yaml:2: solver.particle_search_radius",

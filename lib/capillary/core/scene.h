@@ -30,10 +30,13 @@
 //     cfl: (0, 10] = 1.0              (voxels a particle may move per substep)
 //     max_substeps: per frame = 1000
 //     particles_per_cell: = 8         (seeding density)
-//     min_particles_per_cell / max_particles_per_cell: = 3 / 16 (reseeding range)
-//     particle_radius: voxels = 0.6   (r of the Zhu-Bridson fluid surface; 0.6 puts a
-//                                      flat pool within 0.2 voxel and a ball within 0.1
-//                                      voxel of the seeded shape at 8 particles/cell)
+//     min_particles_per_cell / max_particles_per_cell: = 0 / 16 (reseeding range; adding
+//                                      is off by default: the density correction keeps
+//                                      the spacing, and adding near the surface grows it)
+//     particle_radius: voxels = 1.0   (r of the Zhu-Bridson fluid surface; 1.0 keeps every
+//                                      particle inside φf < 0, measured against 0.6 which
+//                                      fits the seeded shape better but lets particles
+//                                      cross the surface and jitter at 2-4 cm/s)
 //     particle_search_radius: voxels = 2.0   (R >= particle_radius)
 //     pressure_rtol: = 1e-8           (default KSP rtol; -pressure_ksp_rtol overrides)
 //     density_correction: [0,1] = 0.1 (particle-density drift removed per substep)
@@ -91,9 +94,9 @@ struct Scene {
         double cfl = 1.0;
         int maxSubsteps = 1000;
         int particlesPerCell = 8;
-        int minParticlesPerCell = 3;
+        int minParticlesPerCell = 0;
         int maxParticlesPerCell = 16;
-        double particleRadius = 0.6;        // voxels (r / dx)
+        double particleRadius = 1.0;        // voxels (r / dx)
         double particleSearchRadius = 2.0;  // voxels (R / dx)
         double pressureRtol = 1e-8;
         double densityCorrection = 0.1;     // per substep, see particles/particle_density.h

@@ -11,27 +11,27 @@ using openvdb::FloatGrid;
 
 // Step 1: a valid-mask grid (value 1 valid, 0 not) on the component's topology.
 openvdb::Int32Grid::Ptr validFaces(int a, const FloatGrid& w, const FluidCellIndex& cells,
-                                   const FloatGrid& mass, const FloatGrid& u) {
+                                   const FloatGrid& u) {
     auto valid = openvdb::Int32Grid::create(0);
     valid->tree().topologyUnion(u.tree());
     openvdb::tree::LeafManager<openvdb::Int32Tree> leaves(valid->tree());
     leaves.foreach([&](openvdb::Int32Tree::LeafNodeType& leaf, size_t) {
         auto wAcc = w.getConstAccessor();
-        auto mAcc = mass.getConstAccessor();
         FluidCellIndex::Reader rows = cells.reader();
         for (auto it = leaf.beginValueOn(); it; ++it) {
             const Coord hi = it.getCoord();
             Coord lo = hi;
             lo[a] -= 1;
-            it.setValue(wAcc.getValue(hi) > 0 &&
-                        (rows.row(lo) >= 0 || rows.row(hi) >= 0 || mAcc.getValue(hi) > 0));
+            it.setValue(wAcc.getValue(hi) > 0 && (rows.row(lo) >= 0 || rows.row(hi) >= 0));
         }
     });
     return valid;
 }
 
-// Step 2: one breadth-first layer; returns the number of faces newly filled.
-size_t extendOneLayer(FloatGrid& u, openvdb::Int32Grid& valid) {
+// Step 2: one breadth-first layer; returns the number of faces newly filled. With
+// `linear`, a neighbour nb = c + s·e_d that has a valid face beyond it too (c + 2s·e_d)
+// offers the linear extrapolation 2u(nb) − u(nb + s·e_d) instead of u(nb).
+size_t extendOneLayer(FloatGrid& u, openvdb::Int32Grid& valid, bool linear) {
     const FloatGrid::Ptr uOld = u.deepCopy();
     const openvdb::Int32Grid::Ptr validOld = valid.deepCopy();
     std::atomic<size_t> filled{0};
@@ -49,10 +49,15 @@ size_t extendOneLayer(FloatGrid& u, openvdb::Int32Grid& valid) {
             for (int d = 0; d < 6; ++d) {
                 Coord nb = c;
                 nb[d / 2] += (d % 2) ? 1 : -1;
-                if (vAcc.getValue(nb)) {
-                    sum += uAcc.getValue(nb);
-                    ++count;
+                if (!vAcc.getValue(nb)) continue;
+                double value = uAcc.getValue(nb);
+                if (linear) {
+                    Coord nb2 = nb;
+                    nb2[d / 2] += (d % 2) ? 1 : -1;
+                    if (vAcc.getValue(nb2)) value = 2 * value - uAcc.getValue(nb2);
                 }
+                sum += value;
+                ++count;
             }
             if (count) {
                 it.setValue(float(sum / count));
@@ -68,7 +73,7 @@ size_t extendOneLayer(FloatGrid& u, openvdb::Int32Grid& valid) {
 // Steps 2 and the zeroing of unreached faces, for one component.
 void extendComponent(FloatGrid& u, openvdb::Int32Grid& valid, int layers) {
     for (int layer = 0; layer < layers; ++layer)
-        if (extendOneLayer(u, valid) == 0) break;
+        if (extendOneLayer(u, valid, /*linear=*/layer == 0) == 0) break;
     openvdb::tree::LeafManager<openvdb::FloatTree> leaves(u.tree());
     leaves.foreach([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
         auto vAcc = valid.getConstAccessor();
@@ -94,10 +99,9 @@ void fillEmptyFaces(const MacVelocity& mass, int layers, MacVelocity& u) {
 
 void extrapolateVelocity(const GridGeometry& g, const SolidSet& solids,
                          const std::array<FloatGrid::Ptr, 3>& faceWeights,
-                         const FluidCellIndex& cells, const MacVelocity& mass, int layers,
-                         MacVelocity& u) {
+                         const FluidCellIndex& cells, int layers, MacVelocity& u) {
     for (int a = 0; a < 3; ++a) {
-        auto valid = validFaces(a, *faceWeights[a], cells, *mass.comp[a], *u.comp[a]);
+        auto valid = validFaces(a, *faceWeights[a], cells, *u.comp[a]);
         extendComponent(*u.comp[a], *valid, layers);
     }
 

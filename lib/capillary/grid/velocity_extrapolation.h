@@ -4,13 +4,15 @@
 //
 //   extrapolateVelocity(geometry, solids, weights, cells, layers, u);
 //
-// 1. Valid faces: open (w_f > 0) with a fluid cell on at least one side, or reached by
-//    particles in the transfer (mass > 0: their velocity carries the particles' APIC
-//    affine field, which a neighbour average would flatten — measured: a spinning free
-//    ball lost 6% of its angular momentum in 100 substeps without them).
+// 1. Valid faces: open (w_f > 0) with a fluid cell on at least one side.
 // 2. For layer = 1..layers: every invalid face with a valid 6-neighbour (same
-//    component) takes the mean of those neighbours and becomes valid (breadth-first,
-//    Bridson 2015 §4.4). Faces never reached are set to 0.
+//    component) takes the mean of what those neighbours offer and becomes valid
+//    (breadth-first, Bridson 2015 §4.4). In the first layer — the faces that particles
+//    just beyond φf = 0 sample — a neighbour with a valid face behind it offers the
+//    linear extrapolation 2u₁ − u₂, so a linear field (rigid rotation, shear) is
+//    continued exactly (measured: with plain averaging a spinning free ball lost 6% of
+//    its APIC angular momentum in 100 substeps); later layers average (stable).
+//    Faces never reached are set to 0.
 // 3. Solid constraint: on faces inside a solid (w_f = 0) and on domain walls, the normal
 //    part of the velocity relative to the solid is removed,
 //        u ← u − ((u − u_s)·n) n,
@@ -32,7 +34,6 @@ void fillEmptyFaces(const MacVelocity& mass, int layers, MacVelocity& u);
 
 void extrapolateVelocity(const GridGeometry& g, const SolidSet& solids,
                          const std::array<openvdb::FloatGrid::Ptr, 3>& faceWeights,
-                         const FluidCellIndex& cells, const MacVelocity& mass, int layers,
-                         MacVelocity& u);
+                         const FluidCellIndex& cells, int layers, MacVelocity& u);
 
 }  // namespace capillary

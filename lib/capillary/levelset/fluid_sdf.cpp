@@ -47,7 +47,27 @@ openvdb::FloatGrid::Ptr buildFluidSdf(const GridGeometry& g, const Particles& pa
         empty->setTransform(g.transform());
         return empty;
     }
-    auto points = makePointDataGrid(g, particles, /*withVelocity=*/false);
+    // Mirror images across the domain walls (see the header).
+    Particles mirrored;
+    mirrored.position = particles.position;
+    const double reach = params.searchRadiusVoxels * dx;
+    const openvdb::Vec3d lo = g.min(), hi = g.min() + dx * g.cells().asVec3d();
+    for (const openvdb::Vec3f& x : particles.position) {
+        int near[3] = {0, 0, 0};  // −1 near the low wall, +1 near the high wall
+        for (int a = 0; a < 3; ++a)
+            near[a] = x[a] - lo[a] < reach ? -1 : (hi[a] - x[a] < reach ? 1 : 0);
+        for (int mask = 1; mask < 8; ++mask) {
+            openvdb::Vec3f m = x;
+            bool ok = true;
+            for (int a = 0; a < 3 && ok; ++a) {
+                if (!(mask & (1 << a))) continue;
+                if (near[a] == 0) ok = false;
+                else m[a] = float(near[a] < 0 ? 2 * lo[a] - x[a] : 2 * hi[a] - x[a]);
+            }
+            if (ok) mirrored.position.push_back(m);
+        }
+    }
+    auto points = makePointDataGrid(g, mirrored, /*withVelocity=*/false);
     // 1. Zhu–Bridson averaged spheres.
     FloatGrid::Ptr phi = points::rasterizeSmoothSpheres<points::PointDataGrid, FloatGrid>(
         *points, /*radius=*/params.radiusVoxels * dx,

@@ -8,6 +8,10 @@
 //    solver.particle_search_radius, in voxels).
 // 2. Redistancing by fast sweeping (tools::sdfToSdf) so that |∇φ| = 1 in the band, which
 //    the ghost-fluid θ fractions (and, later, curvature) rely on.
+// Domain walls: particles within R of a wall are mirrored across it for step 1 (corners
+// by every combination), so the surface meets a wall at 90° instead of curling away from
+// it where no particles are beyond. Without this a resting pool's surface sags at the
+// walls and drives a steady flow towards them (measured: 0.1 m/s at the corners).
 // The result is a level set (GRID_LEVEL_SET, negative inside, world units) whose narrow
 // band is `halfWidth` voxels on each side; farther inside, values are −background.
 #pragma once

@@ -8,6 +8,7 @@ openvdb::FloatGrid::Ptr densityCorrectionDivergence(const GridGeometry& g,
                                                     const openvdb::FloatGrid& phi,
                                                     const MacVelocity& mass,
                                                     const openvdb::MaskGrid& band,
+                                                    const SolidSet& solids,
                                                     double n0, double beta, double dt) {
     if (beta <= 0 || dt <= 0) return nullptr;
     auto target = openvdb::FloatGrid::create(0.f);
@@ -22,19 +23,17 @@ openvdb::FloatGrid::Ptr densityCorrectionDivergence(const GridGeometry& g,
         for (auto it = leaf.beginValueOn(); it; ++it) {
             const openvdb::Coord c = it.getCoord();
             if (phiAcc.getValue(c) > -1.5 * g.dx()) continue;
+            // The face kernels reach one cell beyond the cell: they must not cross a
+            // wall or a solid, where no particles can be and the mass reads low.
+            if (!g.insideDomain(c.offsetBy(-1)) || !g.insideDomain(c.offsetBy(1))) continue;
+            if (!solids.empty() && solids.phi(g.cellCenter(c)) < 1.5 * g.dx()) continue;
             double n = 0;
-            int open = 0;
             for (int a = 0; a < 3; ++a) {
                 openvdb::Coord up = c;
                 up[a] += 1;
-                for (const openvdb::Coord& f : {c, up}) {
-                    if (g.isWallFace(f, a)) continue;
-                    n += m[a].getValue(f);
-                    ++open;
-                }
+                n += m[a].getValue(c) + m[a].getValue(up);
             }
-            if (open == 0) continue;
-            n /= open;
+            n /= 6;
             it.setValue(float(beta / dt * std::clamp(n / n0 - 1, -1.0, 1.0)));
         }
     });

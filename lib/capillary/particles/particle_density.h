@@ -9,13 +9,15 @@
 //
 //   D_c = (β / dt) · clamp(n_c / n_0 − 1, −1, 1)
 //
-// in fluid cells at least 1.5 voxels deep (φf ≤ −1.5 dx, so that every face's kernel
-// lies inside the fluid), where n_c is the particle weight of the cell (mean trilinear
-// mass of its faces that are not domain walls), n_0 = particles_per_cell
+// in fluid cells at least 1.5 voxels from the surface, the walls and the solids (so that
+// every face kernel lies in the fluid; measured: counting wall cells, whose kernels read
+// 12% low, sank a resting pool by half a voxel in 0.5 s), where n_c is the particle
+// weight of the cell (mean trilinear mass of its six faces), n_0 = particles_per_cell
 // and β = solver.density_correction the fraction of the error removed per substep:
 // crowded cells expand, sparse cells contract. β = 0 switches it off.
 #pragma once
 
+#include "capillary/geometry/solid_set.h"
 #include "capillary/grid/grid_geometry.h"
 #include "capillary/grid/mac_velocity.h"
 
@@ -26,6 +28,7 @@ openvdb::FloatGrid::Ptr densityCorrectionDivergence(const GridGeometry& g,
                                                     const openvdb::FloatGrid& phi,
                                                     const MacVelocity& mass,
                                                     const openvdb::MaskGrid& band,
+                                                    const SolidSet& solids,
                                                     double particlesPerCell, double beta,
                                                     double dt);
 

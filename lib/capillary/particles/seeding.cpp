@@ -57,8 +57,9 @@ void seedBodies(const GridGeometry& g, const std::vector<FluidBody>& bodies,
 
 ReseedCounts reseedParticles(const GridGeometry& g, const ParticleBins& bins,
                              const openvdb::FloatGrid& phi, const openvdb::MaskGrid& band,
-                             const MacVelocity& u, const SolidSet& solids, Transfer transfer, int perCell,
-                             int minPerCell, int maxPerCell, uint64_t step, Particles& particles) {
+                             const MacVelocity& u, const SolidSet& solids, Transfer transfer,
+                             int perCell, int minPerCell, int maxPerCell, double depth,
+                             uint64_t step, Particles& particles) {
     ReseedCounts counts;
     std::vector<char> keep(particles.size(), 1);
     Particles added;
@@ -72,10 +73,10 @@ ReseedCounts reseedParticles(const GridGeometry& g, const ParticleBins& bins,
         auto [b, e] = reader.range(c);
         for (int p = b + maxPerCell; p < e; ++p) keep[size_t(p)] = 0, ++counts.removed;
     }
-    // Deep fluid cells (band voxels with φf <= −dx) that are short of particles.
+    // Deep fluid cells (band voxels with φf <= −depth) that are short of particles.
     for (auto it = band.cbeginValueOn(); it; ++it) {
         const openvdb::Coord c = it.getCoord();
-        if (phiAcc.getValue(c) > -dx) continue;
+        if (phiAcc.getValue(c) > -depth) continue;
         if (!g.insideDomain(c)) continue;
         const int have = reader.count(c);
         if (have >= minPerCell) continue;

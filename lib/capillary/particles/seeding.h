@@ -5,8 +5,8 @@
 // uniform otherwise; a candidate is kept when it is inside the body, inside the domain
 // and outside every solid. A body's velocity is v + ω × (x − centre).
 //
-// Reseeding (after grid→particle): a cell whose centre lies at least one voxel inside
-// the fluid (φf ≤ −dx, so that new particles cannot grow the surface) and that holds
+// Reseeding (after grid→particle): a cell whose centre lies at least `depth` inside the
+// fluid and that holds
 // fewer than `minPerCell` particles gets new ones up to `particlesPerCell`, carrying
 // the grid velocity (and, for APIC, its gradient); a cell holding more than
 // `maxPerCell` keeps its first `maxPerCell` (in sorted order). Random numbers come from
@@ -39,7 +39,8 @@ struct ReseedCounts { size_t added = 0, removed = 0; };
 
 ReseedCounts reseedParticles(const GridGeometry& g, const ParticleBins& bins,
                              const openvdb::FloatGrid& phi, const openvdb::MaskGrid& band,
-                             const MacVelocity& u, const SolidSet& solids, Transfer transfer, int particlesPerCell,
-                             int minPerCell, int maxPerCell, uint64_t step, Particles& particles);
+                             const MacVelocity& u, const SolidSet& solids, Transfer transfer,
+                             int particlesPerCell, int minPerCell, int maxPerCell, double depth,
+                             uint64_t step, Particles& particles);
 
 }  // namespace capillary

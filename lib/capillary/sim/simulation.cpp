@@ -127,7 +127,7 @@ void Simulation::solvePressure(double dt, SubstepStats& stats) {
     in.dt = dt;
     in.solve.rtol = scene_.solver.pressureRtol;
     const openvdb::FloatGrid::Ptr target = densityCorrectionDivergence(
-        geometry_, *phi_, mass_, *band_, scene_.solver.particlesPerCell,
+        geometry_, *phi_, mass_, *band_, solids_, scene_.solver.particlesPerCell,
         scene_.solver.densityCorrection, dt);
     in.targetDivergence = target.get();
     PressureResult r = projectPressure(in, u_);
@@ -138,18 +138,24 @@ void Simulation::solvePressure(double dt, SubstepStats& stats) {
 
 // 9. Velocity into the air band and the solids.
 void Simulation::extrapolateVelocity() {
-    capillary::extrapolateVelocity(geometry_, solids_, weights_, *cells_, mass_, bandLayers_ + 1,
-                                   u_);
+    capillary::extrapolateVelocity(geometry_, solids_, weights_, *cells_, bandLayers_ + 1, u_);
 }
 
 // 10. Grid→particle transfer, then reseeding.
 void Simulation::gridToParticles(SubstepStats& stats) {
     capillary::gridToParticles(geometry_, u_, uOld_, scene_.solver.transfer,
                                scene_.solver.flipRatio, particles_);
+    // Only where the surface is farther than a kernel radius (r + R voxels): nearer, the
+    // averaged-sphere surface moves with every particle added, and filling its edge
+    // cells grows the liquid without bound (measured: a dam break filled its box).
+    // (capped half a voxel inside the SDF's narrow band, beyond which φf reads −band).
+    const double reseedDepth =
+        std::min(scene_.solver.particleRadius + scene_.solver.particleSearchRadius,
+                 sdfParams_.halfWidth - 0.5) * geometry_.dx();
     const ReseedCounts rc = reseedParticles(
         geometry_, *bins_, *phi_, *band_, u_, solids_, scene_.solver.transfer,
         scene_.solver.particlesPerCell, scene_.solver.minParticlesPerCell,
-        scene_.solver.maxParticlesPerCell, uint64_t(step_), particles_);
+        scene_.solver.maxParticlesPerCell, reseedDepth, uint64_t(step_), particles_);
     stats.reseedAdded = rc.added;
     stats.reseedRemoved = rc.removed;
 }

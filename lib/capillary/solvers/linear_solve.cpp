@@ -28,6 +28,9 @@ double seconds(std::chrono::steady_clock::time_point t0) {
 SolveResult solveSpd(Mat A, Vec b, Vec x, const SolveOptions& o) {
     const std::string& p = o.prefix;
     setDefaultOption(p, "ksp_type", "cg");
+    // The true (unpreconditioned) residual, so that rtol and the residual in stats.csv
+    // mean the same for every preconditioner; free for CG.
+    setDefaultOption(p, "ksp_norm_type", "unpreconditioned");
     setDefaultOption(p, "pc_type", "hypre");
     setDefaultOption(p, "pc_hypre_type", "boomeramg");
     setDefaultOption(p, "pc_hypre_boomeramg_coarsen_type", "HMIS");

@@ -5,7 +5,7 @@
 //
 // Defaults (each overridable from the command line with the prefix, e.g.
 // -pressure_ksp_type, -pressure_pc_type gamg, -pressure_ksp_rtol 1e-10):
-//   KSP CG, PC hypre BoomerAMG with HMIS coarsening, ext+i interpolation, P_max 4,
+//   KSP CG on the unpreconditioned residual norm, PC hypre BoomerAMG with HMIS coarsening, ext+i interpolation, P_max 4,
 //   strong threshold 0.5 and one level of aggressive coarsening — measured on this
 //   project's 7-point systems in docs/performance.md.
 // The converged reason is always read: a diverged or stalled solve throws
