@@ -41,7 +41,11 @@ int main(int argc, char** argv) {
     bool quiet = false, helpScene = false;
     app.add_option("scene", scenePath, "scene YAML file (default: the built-in dam break)");
     app.add_option("--out", outDir, "output folder (default: the scene's output.dir)");
-    app.add_option("--set", overrides, "override a scene key: key.path=value")->take_all();
+    app.add_option("--set", overrides, "override a scene key: key.path=value (repeatable)")
+        ->expected(1)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    app.footer("PETSc options (-pressure_ksp_monitor, -pressure_pc_type gamg, -log_view, ...)\n"
+               "come after the driver's own arguments and are passed to PETSc.");
     app.add_flag("--quiet", quiet, "no progress on stderr");
     app.add_flag("--help-scene", helpScene, "list every scene key with unit, default and help");
     std::vector<char*> ourArgv;

@@ -13,6 +13,23 @@ namespace capillary {
 
 namespace {
 
+// Owns the PETSc objects of one projection, so that an exception (a failed solve)
+// releases them too.
+struct PetscObjects {
+    Mat A = nullptr;
+    Vec b = nullptr, x = nullptr, xAll = nullptr;
+    VecScatter toAll = nullptr;
+    MatNullSpace nullspace = nullptr;
+    ~PetscObjects() {
+        if (toAll) VecScatterDestroy(&toAll);
+        if (xAll) VecDestroy(&xAll);
+        if (nullspace) MatNullSpaceDestroy(&nullspace);
+        if (x) VecDestroy(&x);
+        if (b) VecDestroy(&b);
+        if (A) MatDestroy(&A);
+    }
+};
+
 struct Row {
     int64_t row = -1;
     int n = 0;
@@ -104,8 +121,9 @@ PressureResult projectPressure(const PressureInputs& in, MacVelocity& u) {
             }
     });
 
-    Mat A;
-    Vec b, x;
+    PetscObjects o;
+    Mat& A = o.A;
+    Vec &b = o.b, &x = o.x;
     CAPILLARY_PETSC(MatCreateAIJ(PETSC_COMM_WORLD, nLocal, nLocal, N, N, 7, nullptr, 6, nullptr, &A));
     CAPILLARY_PETSC(MatSetOption(A, MAT_SPD, PETSC_TRUE));
     CAPILLARY_PETSC(MatCreateVecs(A, &x, &b));
@@ -122,7 +140,7 @@ PressureResult projectPressure(const PressureInputs& in, MacVelocity& u) {
     CAPILLARY_PETSC(VecAssemblyEnd(b));
     int anyAir = 0;
     MPI_Allreduce(&touchesAir, &anyAir, 1, MPI_INT, MPI_MAX, PETSC_COMM_WORLD);
-    MatNullSpace nullspace = nullptr;
+    MatNullSpace& nullspace = o.nullspace;
     if (!anyAir) {  // closed container, completely full: p is defined up to a constant
         CAPILLARY_PETSC(MatNullSpaceCreate(PETSC_COMM_WORLD, PETSC_TRUE, 0, nullptr, &nullspace));
         CAPILLARY_PETSC(MatSetNullSpace(A, nullspace));
@@ -132,8 +150,8 @@ PressureResult projectPressure(const PressureInputs& in, MacVelocity& u) {
     result.solve = solveSpd(A, b, x, in.solve);
 
     // Every rank needs p on all cells for the velocity update (replicated state).
-    VecScatter toAll;
-    Vec xAll;
+    VecScatter& toAll = o.toAll;
+    Vec& xAll = o.xAll;
     CAPILLARY_PETSC(VecScatterCreateToAll(x, &toAll, &xAll));
     CAPILLARY_PETSC(VecScatterBegin(toAll, x, xAll, INSERT_VALUES, SCATTER_FORWARD));
     CAPILLARY_PETSC(VecScatterEnd(toAll, x, xAll, INSERT_VALUES, SCATTER_FORWARD));
@@ -184,12 +202,6 @@ PressureResult projectPressure(const PressureInputs& in, MacVelocity& u) {
     }
 
     CAPILLARY_PETSC(VecRestoreArrayRead(xAll, &p));
-    VecScatterDestroy(&toAll);
-    VecDestroy(&xAll);
-    if (nullspace) MatNullSpaceDestroy(&nullspace);
-    VecDestroy(&x);
-    VecDestroy(&b);
-    MatDestroy(&A);
     return result;
 }
 
