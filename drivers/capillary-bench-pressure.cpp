@@ -94,13 +94,7 @@ struct Row {
 
 int main(int argc, char** argv) {
     // 1. Command line: ours first, PETSc's from the first single-dash option on.
-    std::vector<std::string> ours{argv[0]}, petsc;
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        const bool petscStyle = a.size() > 1 && a[0] == '-' && std::isalpha(a[1]) && a != "-h";
-        if (!petsc.empty() || petscStyle) petsc.push_back(a);
-        else ours.push_back(a);
-    }
+    auto [ours, petsc] = capillary::splitPetscArguments(argc, argv);
     CLI::App app{"capillary-bench-pressure: time the pressure solve per method and size"};
     std::vector<int> sizes{32, 64, 128, 256};
     std::vector<std::string> methods{"amg", "jacobi", "icc"};

@@ -26,13 +26,7 @@
 
 int main(int argc, char** argv) {
     // 1. Split the command line: ours first, PETSc's from the first single-dash option.
-    std::vector<std::string> ours{argv[0]}, petsc;
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        const bool petscStyle = a.size() > 1 && a[0] == '-' && std::isalpha(a[1]) && a != "-h";
-        if (!petsc.empty() || petscStyle) petsc.push_back(a);
-        else ours.push_back(a);
-    }
+    auto [ours, petsc] = capillary::splitPetscArguments(argc, argv);
 
     // 2. Our arguments.
     CLI::App app{"capillary-run: simulate a capillary scene"};

@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
+
 namespace capillary {
 
 void petscCheck(PetscErrorCode code, const char* what) {
@@ -12,6 +14,18 @@ void petscCheck(PetscErrorCode code, const char* what) {
     PetscErrorMessage(code, &text, nullptr);
     throw Error("PETSc", fmt::format("{} failed with error {} ({})", what, int(code),
                                      text ? text : "unknown"));
+}
+
+SplitArguments splitPetscArguments(int argc, char** argv) {
+    SplitArguments split;
+    split.driver.push_back(argv[0]);
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        const bool petscStyle = a.size() > 1 && a[0] == '-' && std::isalpha(a[1]) && a != "-h";
+        if (!split.petsc.empty() || petscStyle) split.petsc.push_back(a);
+        else split.driver.push_back(a);
+    }
+    return split;
 }
 
 PetscSession::PetscSession(int& argc, char**& argv) {

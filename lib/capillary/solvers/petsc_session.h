@@ -32,6 +32,13 @@ private:
     std::vector<char*> argv_;
 };
 
+// Splits a driver's command line: the driver's own arguments (argv[0] first) up to the
+// first single-dash option (-pressure_…, -log_view; not -h), PETSc's from there on.
+struct SplitArguments {
+    std::vector<std::string> driver, petsc;
+};
+SplitArguments splitPetscArguments(int argc, char** argv);
+
 // Throws capillary::Error (naming `what`) when a PETSc call returns an error code.
 void petscCheck(PetscErrorCode code, const char* what);
 
