@@ -1,0 +1,120 @@
+#!/usr/bin/python3
+"""capillary-run's command-line behaviour (ctest label cli).
+
+Asserts DESIGN's "Errors" contract: bad input (unknown key, wrong type, negative dx,
+missing file, a grid whose estimated memory exceeds the machine, an unknown option) is
+rejected before the run starts, exits non-zero with a message naming the key or the
+file, and writes nothing (the --out folder does not exist afterwards). And the good path:
+the built-in scene to t = 0.05 s (one frame at 24 fps) exits 0 and writes frame.0000.vdb,
+frame.0001.vdb, stats.csv (DESIGN's columns) and run.json (totals.wall_seconds), and the
+frames open with pyopenvdb and vdb_print.
+
+Usage: CAPILLARY_RUN=build/drivers/capillary-run /usr/bin/python3 test_cli.py [Test.name]
+"""
+import csv
+import json
+import os
+import shutil
+import subprocess
+import tempfile
+import unittest
+
+DRIVER = os.environ.get("CAPILLARY_RUN", "capillary-run")
+SCENES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenes")
+
+
+def run(*args, timeout=300):
+    tmp = tempfile.mkdtemp(prefix="capillary-cli-")
+    out = os.path.join(tmp, "out")
+    p = subprocess.run([DRIVER, *args, "--out", out], capture_output=True, text=True,
+                       timeout=timeout)
+    return p, out, tmp
+
+
+class BadInput(unittest.TestCase):
+    def expect_rejected(self, args, *needles):
+        p, out, tmp = run(*args)
+        try:
+            self.assertNotEqual(p.returncode, 0, p.stderr)
+            for n in needles:
+                self.assertIn(n, p.stderr, f"stderr does not name {n!r}")
+            self.assertFalse(os.path.exists(out), f"{out} was written by a rejected run")
+        finally:
+            shutil.rmtree(tmp)
+
+    def scene(self, name):
+        return os.path.join(SCENES, name)
+
+    def test_unknown_key(self):
+        self.expect_rejected([self.scene("unknown_key.yaml")], "unknown_key.yaml", "solver.cfll")
+
+    def test_wrong_type(self):
+        self.expect_rejected([self.scene("wrong_type.yaml")], "wrong_type.yaml", "time.end")
+
+    def test_negative_dx(self):
+        self.expect_rejected([self.scene("negative_dx.yaml")], "negative_dx.yaml", "domain.dx")
+
+    def test_missing_file(self):
+        self.expect_rejected([self.scene("no_such_scene.yaml")], "no_such_scene.yaml")
+
+    def test_memory(self):
+        self.expect_rejected([self.scene("too_much_memory.yaml")], "too_much_memory.yaml",
+                             "domain.dx", "memory")
+
+    def test_unknown_set_key(self):
+        self.expect_rejected(["--set", "solver.cfll=0.5"], "solver.cfll")
+
+    def test_unknown_option(self):
+        self.expect_rejected(["--frobnicate"], "--frobnicate")
+
+
+class Help(unittest.TestCase):
+    def test_help_scene(self):
+        p = subprocess.run([DRIVER, "--help-scene"], capture_output=True, text=True, timeout=60)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("domain.dx", p.stdout)
+
+
+class DefaultScene(unittest.TestCase):
+    def test_default_scene(self):
+        p, out, tmp = run("--set", "time.end=0.05", "--quiet")
+        try:
+            self.assertEqual(p.returncode, 0, p.stderr)
+            for f in ["frame.0000.vdb", "frame.0001.vdb", "stats.csv", "run.json"]:
+                self.assertTrue(os.path.isfile(os.path.join(out, f)), f"no {f}")
+            self.assertEqual([f for f in os.listdir(out) if f.endswith(".tmp")], [])
+            with open(os.path.join(out, "stats.csv")) as f:
+                rows = list(csv.DictReader(f))
+            self.assertGreater(len(rows), 0)
+            for col in ["step", "time", "dt", "particles", "fluid_cells", "volume",
+                        "kinetic_energy", "max_speed", "pressure_iterations",
+                        "pressure_residual", "viscosity_iterations"]:
+                self.assertIn(col, rows[0], f"stats.csv has no column {col}")
+            self.assertEqual(list(rows[0])[:3], ["step", "time", "dt"])
+            self.assertAlmostEqual(float(rows[-1]["time"]), 1 / 24, places=9)
+            with open(os.path.join(out, "run.json")) as f:
+                record = json.load(f)
+            self.assertGreater(record["totals"]["wall_seconds"], 0)
+            frame = os.path.join(out, "frame.0001.vdb")
+            # Debian's pyopenvdb 10.0 has no PointDataGrid type: readAllGridMetadata and
+            # read(..., 'particles') raise TypeError on our frames, so Python sees only the
+            # level set; the points grid is checked with vdb_print below.
+            check = ("import pyopenvdb as vdb, sys\n"
+                     "g = vdb.read(sys.argv[1], 'surface')\n"
+                     "assert g.gridClass == vdb.GridClass.LEVEL_SET, g.gridClass\n"
+                     "assert g.activeVoxelCount() > 0\n"
+                     "assert vdb.readGridMetadata(sys.argv[1], 'surface').name == 'surface'\n")
+            c = subprocess.run(["/usr/bin/python3", "-c", check, frame], capture_output=True,
+                               text=True)
+            self.assertEqual(c.returncode, 0, c.stderr)
+            v = subprocess.run(["vdb_print", "-l", frame], capture_output=True, text=True)
+            self.assertEqual(v.returncode, 0, v.stderr)
+            self.assertIn("Name: surface", v.stdout)
+            self.assertIn("Name: particles", v.stdout)
+            self.assertIn("ptdataidx", v.stdout)  # a PointDataGrid
+        finally:
+            shutil.rmtree(tmp)
+
+
+if __name__ == "__main__":
+    unittest.main()
