@@ -27,6 +27,12 @@
 int main(int argc, char** argv) {
     // 1. Split the command line: ours first, PETSc's from the first single-dash option.
     auto [ours, petsc] = capillary::splitPetscArguments(argc, argv);
+    for (const std::string& a : petsc)
+        if (a.rfind("--", 0) == 0) {
+            fmt::print(stderr, "capillary-run: error: driver option {} after the PETSc options; "
+                               "put the scene and --options first, PETSc options last\n", a);
+            return 2;
+        }
 
     // 2. Our arguments.
     CLI::App app{"capillary-run: simulate a capillary scene"};
@@ -63,9 +69,13 @@ int main(int argc, char** argv) {
 
         // 4. Run.
         const capillary::RunTotals t = capillary::runScene(scene, {outDir, quiet, petsc});
-        if (capillary::PetscSession::rank() == 0)
+        if (capillary::PetscSession::rank() == 0) {
             fmt::print(stderr, "capillary-run: {} frames, {} substeps in {:.1f} s; output in {}\n",
                        t.frames, t.substeps, t.wallSeconds, outDir);
+            for (const std::string& name : capillary::unusedPetscOptions(petsc))
+                fmt::print(stderr, "capillary-run: warning: PETSc option {} was never used "
+                                   "(misspelt? see -help)\n", name);
+        }
     } catch (const capillary::Error& e) {
         fmt::print(stderr, "capillary-run: error: {}\n", e.what());
         return 1;

@@ -40,7 +40,7 @@ DEFAULTS = {
     "max_speed": {"rtol": 0.10, "why": "a maximum over particles is set by a single "
                   "splash particle, so it is the noisiest metric"},
     "particles": {"rtol": 0.02, "why": "reseeding adds/removes particles near cells "
-                  "leaving [3, 16] per cell; a few-cell difference moves the count ~1%"},
+                  "beyond 16 per cell (adding is off by default); a few cells move the count ~1%"},
     "fluid_cells": {"rtol": 0.02, "why": "cells under the rebuilt surface; surface "
                     "position within ~0.1 dx gives ~1% for these small bodies"},
     "centroid": {"atol_dx": 0.5, "why": "the centre of mass moves ballistically/with the "

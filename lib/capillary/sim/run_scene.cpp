@@ -34,7 +34,8 @@ RunTotals runScene(const Scene& scene, const RunOptions& options) {
     }
 
     const double frameLength = 1.0 / scene.time.fps;
-    const int frames = int(std::floor(scene.time.end * scene.time.fps + 1e-9));
+    // The last frame may be partial: it ends at time.end.
+    const int frames = int(std::ceil(scene.time.end * scene.time.fps - 1e-9));
     RunTotals totals;
     std::unique_ptr<StatsCsv> stats;
     if (root) {
@@ -42,7 +43,7 @@ RunTotals runScene(const Scene& scene, const RunOptions& options) {
         writeFrame(options.outDir, 0, sim);
     }
     for (int frame = 1; frame <= frames; ++frame) {
-        const double frameTime = frame * frameLength;
+        const double frameTime = std::min(frame * frameLength, scene.time.end);
         int substeps = 0;
         while (sim.time() < frameTime - 1e-12 * frameLength) {
             const TimeStep ts = sim.nextTimeStep(frameTime - sim.time());

@@ -28,6 +28,16 @@ SplitArguments splitPetscArguments(int argc, char** argv) {
     return split;
 }
 
+std::vector<std::string> unusedPetscOptions(const std::vector<std::string>& given) {
+    std::vector<std::string> unused;
+    for (const std::string& a : given) {
+        if (a.size() < 2 || a[0] != '-' || !std::isalpha(a[1])) continue;  // a value
+        PetscBool used = PETSC_TRUE;
+        if (PetscOptionsUsed(nullptr, a.c_str() + 1, &used) == 0 && !used) unused.push_back(a);
+    }
+    return unused;
+}
+
 PetscSession::PetscSession(int& argc, char**& argv) {
     CAPILLARY_PETSC(PetscInitialize(&argc, &argv, nullptr, nullptr));
 }

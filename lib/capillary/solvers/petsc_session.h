@@ -39,6 +39,9 @@ struct SplitArguments {
 };
 SplitArguments splitPetscArguments(int argc, char** argv);
 
+// The options among `given` (a driver's PETSc arguments) that no PETSc object read.
+std::vector<std::string> unusedPetscOptions(const std::vector<std::string>& given);
+
 // Throws capillary::Error (naming `what`) when a PETSc call returns an error code.
 void petscCheck(PetscErrorCode code, const char* what);
 
