@@ -22,6 +22,13 @@ std::string clock(double s) {
 RunTotals runScene(const Scene& scene, const RunOptions& options) {
     namespace fs = std::filesystem;
     const bool root = PetscSession::rank() == 0;
+    // Frame N is at N/fps (tools rely on it), so a run shorter than one frame would
+    // simulate nothing: say so before anything is written.
+    if (scene.time.end * scene.time.fps < 1 - 1e-9)
+        throw Error(scene.sourceFile + ": time.end",
+                    fmt::format("{} s is shorter than one frame (1/fps = {:.6g} s): nothing "
+                                "would be simulated",
+                                scene.time.end, 1.0 / scene.time.fps));
     const auto start = std::chrono::steady_clock::now();
     auto elapsed = [&] {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -34,8 +41,7 @@ RunTotals runScene(const Scene& scene, const RunOptions& options) {
     }
 
     const double frameLength = 1.0 / scene.time.fps;
-    // The last frame may be partial: it ends at time.end.
-    const int frames = int(std::ceil(scene.time.end * scene.time.fps - 1e-9));
+    const int frames = int(std::floor(scene.time.end * scene.time.fps + 1e-9));
     RunTotals totals;
     std::unique_ptr<StatsCsv> stats;
     if (root) {
@@ -43,7 +49,7 @@ RunTotals runScene(const Scene& scene, const RunOptions& options) {
         writeFrame(options.outDir, 0, sim);
     }
     for (int frame = 1; frame <= frames; ++frame) {
-        const double frameTime = std::min(frame * frameLength, scene.time.end);
+        const double frameTime = frame * frameLength;
         int substeps = 0;
         while (sim.time() < frameTime - 1e-12 * frameLength) {
             const TimeStep ts = sim.nextTimeStep(frameTime - sim.time());
