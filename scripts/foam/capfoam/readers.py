@@ -44,11 +44,10 @@ def _foam_reader(case_dir):
     import vtk
     vtk.vtkObject.GlobalWarningDisplayOff()   # e.g. "boundaryField axis not found" (a removed patch)
     case_dir = pathlib.Path(case_dir)
-    stub = case_dir / "case.foam"        # the reader opens a case through any file in it
-    if not stub.exists():
-        stub.write_text("")
+    # vtkOpenFOAMReader takes the case folder from a file name inside it; the file need
+    # not exist (checked with VTK 9.1), so nothing is written into the case.
     reader = vtk.vtkOpenFOAMReader()
-    reader.SetFileName(str(stub))
+    reader.SetFileName(str(case_dir / "case.foam"))
     reader.SkipZeroTimeOff()
     reader.CreateCellToPointOn()
     reader.DecomposePolyhedraOff()

@@ -42,7 +42,6 @@ def write_vdb_cap(path, theta, a, dx, offset=(3e-5, 0.0, -2e-5)):
 def _patch_face_centres(case_dir, patch):
     import vtk
     from vtk.util.numpy_support import vtk_to_numpy
-    (case_dir / "case.foam").write_text("")
     reader = vtk.vtkOpenFOAMReader()
     reader.SetFileName(str(case_dir / "case.foam"))
     reader.UpdateInformation()
