@@ -134,14 +134,7 @@ int main(int argc, char** argv) {
                                "peak RSS {:.2f} GiB\n",
                        n, since(t0), sim.particles().size(), sim.fluidCells().size(), peakRssGiB());
 
-            capillary::PressureInputs in;
-            in.geometry = &sim.geometry();
-            in.phi = &sim.fluidSdf();
-            in.faceWeights = &sim.faceWeights();
-            in.solids = &sim.solids();
-            in.cells = &sim.fluidCells();
-            in.density = scene.fluid.density;
-            in.dt = dt;
+            capillary::PressureInputs in = sim.pressureInputs(dt);
             in.solve.maxIterations = maxIt;
 
             for (const auto& m : methods) {

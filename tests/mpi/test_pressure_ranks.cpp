@@ -70,14 +70,7 @@ TEST(PressureRanks, SameSolutionOnAnyRankCount) {
                     long(s.step), s.dt, s.particles, long(s.fluidCells), s.pressureIterations);
     }
 
-    PressureInputs in;
-    in.geometry = &sim.geometry();
-    in.phi = &sim.fluidSdf();
-    in.faceWeights = &sim.faceWeights();
-    in.solids = &sim.solids();
-    in.cells = &sim.fluidCells();
-    in.density = sim.scene().fluid.density;
-    in.dt = sim.lastDt();
+    PressureInputs in = sim.pressureInputs(sim.lastDt());
     in.solve.rtol = 1e-12;
     MacVelocity u = sim.velocity().deepCopy();
     for (auto it = u.comp[1]->beginValueOn(); it; ++it)

@@ -29,14 +29,7 @@ solver: {pressure_rtol: 1.0e-10}
     Simulation sim(test::sceneFrom(scene));
     for (int i = 0; i < 5; ++i) sim.substep(sim.nextTimeStep(1.0));
 
-    PressureInputs in;
-    in.geometry = &sim.geometry();
-    in.phi = &sim.fluidSdf();
-    in.faceWeights = &sim.faceWeights();
-    in.solids = &sim.solids();
-    in.cells = &sim.fluidCells();
-    in.density = 1000;
-    in.dt = sim.lastDt();
+    PressureInputs in = sim.pressureInputs(sim.lastDt());
     in.solve.rtol = 1e-10;
     // Project again a field that is not divergence-free: the grid velocity plus a
     // compressive perturbation, and compare the divergence before and after.

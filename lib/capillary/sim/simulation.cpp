@@ -117,6 +117,17 @@ void Simulation::particlesToGrid(double dt) {
 void Simulation::solvePressure(double dt, SubstepStats& stats) {
     cells_ = std::make_unique<FluidCellIndex>(
         FluidCellIndex::build(geometry_, *phi_, weights_, *band_));
+    PressureInputs in = pressureInputs(dt);
+    const openvdb::FloatGrid::Ptr target = densityCorrectionDivergence(
+        geometry_, *phi_, mass_, *band_, solids_, scene_.solver.particlesPerCell,
+        scene_.solver.densityCorrection, dt);
+    in.targetDivergence = target.get();
+    const PressureResult r = projectPressure(in, u_);
+    stats.pressureIterations = r.solve.iterations;
+    stats.pressureResidual = r.solve.residual;
+}
+
+PressureInputs Simulation::pressureInputs(double dt) const {
     PressureInputs in;
     in.geometry = &geometry_;
     in.phi = phi_.get();
@@ -126,14 +137,7 @@ void Simulation::solvePressure(double dt, SubstepStats& stats) {
     in.density = scene_.fluid.density;
     in.dt = dt;
     in.solve.rtol = scene_.solver.pressureRtol;
-    const openvdb::FloatGrid::Ptr target = densityCorrectionDivergence(
-        geometry_, *phi_, mass_, *band_, solids_, scene_.solver.particlesPerCell,
-        scene_.solver.densityCorrection, dt);
-    in.targetDivergence = target.get();
-    PressureResult r = projectPressure(in, u_);
-    pressure_ = r.pressure;
-    stats.pressureIterations = r.solve.iterations;
-    stats.pressureResidual = r.solve.residual;
+    return in;
 }
 
 // 9. Velocity into the air band and the solids.

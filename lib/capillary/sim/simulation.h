@@ -20,7 +20,7 @@
 #include "capillary/particles/particle_bins.h"
 #include "capillary/particles/particles.h"
 #include "capillary/sim/time_step.h"
-#include "capillary/solvers/linear_solve.h"
+#include "capillary/solvers/pressure_projection.h"
 
 #include <memory>
 #include <optional>
@@ -59,11 +59,12 @@ public:
     const SolidSet& solids() const { return solids_; }
     const openvdb::FloatGrid& fluidSdf() const { return *phi_; }
     const MacVelocity& velocity() const { return u_; }
-    // Diagnostics for tests: the pressure inputs of the last substep.
     const FluidCellIndex& fluidCells() const { return *cells_; }
-    const std::array<openvdb::FloatGrid::Ptr, 3>& faceWeights() const { return weights_; }
-    openvdb::FloatGrid::ConstPtr pressure() const { return pressure_; }
     double lastDt() const { return lastDt_; }
+    // The pressure system's inputs of the last substep (band, φf, face weights, fluid
+    // cells, density, rtol) for time step dt, without a target divergence: what the
+    // pressure stage solves, for tests and benchmarks to solve again.
+    PressureInputs pressureInputs(double dt) const;
 
     double fluidVolume() const;       // Σ clamp(½ − φf/dx, 0, 1) dx³ over domain cells
     double maxParticleSpeed() const;
@@ -92,7 +93,6 @@ private:
     openvdb::FloatGrid::Ptr phi_;
     MacVelocity u_, uOld_, mass_;
     std::unique_ptr<FluidCellIndex> cells_;
-    openvdb::FloatGrid::Ptr pressure_;
     double time_ = 0, lastDt_ = 0;
     int64_t step_ = 0;
     int bandLayers_ = 4;

@@ -38,10 +38,6 @@ std::vector<std::string> unusedPetscOptions(const std::vector<std::string>& give
     return unused;
 }
 
-PetscSession::PetscSession(int& argc, char**& argv) {
-    CAPILLARY_PETSC(PetscInitialize(&argc, &argv, nullptr, nullptr));
-}
-
 PetscSession::PetscSession(const std::vector<std::string>& options) : storage_(options) {
     storage_.insert(storage_.begin(), "capillary");
     for (auto& s : storage_) argv_.push_back(s.data());

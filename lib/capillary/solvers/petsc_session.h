@@ -1,11 +1,11 @@
 // capillary/solvers/petsc_session.h — PETSc/MPI initialisation for a program's lifetime.
 //
 //   int main(int argc, char** argv) {
-//       capillary::PetscSession petsc(argc, argv);   // PetscInitialize … PetscFinalize
+//       auto [ours, petsc] = capillary::splitPetscArguments(argc, argv);
+//       capillary::PetscSession session(petsc);   // PetscInitialize … PetscFinalize
 //
-// Command-line arguments starting with '-' that are not the driver's own are PETSc
-// options (e.g. -pressure_ksp_monitor, -pressure_pc_type gamg, -log_view); the driver
-// passes them through here.
+// The driver's PETSc arguments (e.g. -pressure_ksp_monitor, -pressure_pc_type gamg,
+// -log_view) are handed to PETSc here.
 #pragma once
 
 #include <petscsys.h>
@@ -17,8 +17,6 @@ namespace capillary {
 
 class PetscSession {
 public:
-    PetscSession(int& argc, char**& argv);
-    // For tests and drivers that hand PETSc an explicit option list.
     explicit PetscSession(const std::vector<std::string>& options);
     ~PetscSession();
     PetscSession(const PetscSession&) = delete;

@@ -7,6 +7,7 @@
 #include <petscmat.h>
 #include <tbb/parallel_for.h>
 
+#include <optional>
 #include <vector>
 
 namespace capillary {
@@ -30,6 +31,9 @@ struct PetscObjects {
     }
 };
 
+// p_Γ, the pressure at the free surface: 0 until surface tension supplies σκ.
+constexpr double kInterfacePressure = 0.0;
+
 struct Row {
     int64_t row = -1;
     int n = 0;
@@ -43,11 +47,11 @@ struct Row {
 Row assembleRow(const PressureInputs& in, const FluidCellIndex::Reader& rows,
                 const std::array<openvdb::FloatGrid::ConstAccessor, 3>& w,
                 const std::array<openvdb::FloatGrid::ConstAccessor, 3>& u,
-                const openvdb::FloatGrid::ConstAccessor& phi, const openvdb::Coord& c,
+                const openvdb::FloatGrid::ConstAccessor& phi,
+                const openvdb::FloatGrid::ConstAccessor* targetDiv, const openvdb::Coord& c,
                 int64_t row) {
     const GridGeometry& g = *in.geometry;
     const double scale = in.density * g.dx() / in.dt;
-    const double pInterface = 0;  // p_Γ; surface tension supplies σκ here
     Row r;
     r.row = row;
     double diag = 0, flux = 0;
@@ -70,13 +74,13 @@ Row assembleRow(const PressureInputs& in, const FluidCellIndex::Reader& rows,
             } else {
                 const double theta = ghostFraction(phiC, std::max(0.0, double(phi.getValue(nb))));
                 diag += wf / theta;
-                r.rhs += wf / theta * pInterface;
+                r.rhs += wf / theta * kInterfacePressure;
                 r.touchesAir = true;
             }
         }
     r.cols[r.n] = row;
     r.vals[r.n++] = diag;
-    const double target = in.targetDivergence ? in.targetDivergence->tree().getValue(c) : 0.0;
+    const double target = targetDiv ? targetDiv->getValue(c) : 0.0;
     r.rhs += -scale * (flux - target * g.dx());
     return r;
 }
@@ -113,11 +117,14 @@ PressureResult projectPressure(const PressureInputs& in, MacVelocity& u) {
             u.comp[0]->getConstAccessor(), u.comp[1]->getConstAccessor(),
             u.comp[2]->getConstAccessor()};
         auto phi = in.phi->getConstAccessor();
+        std::optional<openvdb::FloatGrid::ConstAccessor> target;
+        if (in.targetDivergence) target.emplace(in.targetDivergence->getConstAccessor());
         for (auto leaf = range.begin(); leaf; ++leaf)
             for (auto it = leaf->cbeginValueOn(); it; ++it) {
                 const int row = it.getValue();
                 if (row < rStart || row >= rEnd) continue;
-                local[size_t(row - rStart)] = assembleRow(in, rows, w, uAcc, phi, it.getCoord(), row);
+                local[size_t(row - rStart)] = assembleRow(in, rows, w, uAcc, phi, target ? &*target : nullptr,
+                                                            it.getCoord(), row);
             }
     });
 
@@ -174,7 +181,6 @@ PressureResult projectPressure(const PressureInputs& in, MacVelocity& u) {
 
     // (2) velocity update.
     const double k = in.dt / (in.density * g.dx());
-    const double pInterface = 0;
     for (int a = 0; a < 3; ++a) {
         openvdb::tree::LeafManager<openvdb::FloatTree> ul(u.comp[a]->tree());
         ul.foreach([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
@@ -191,10 +197,10 @@ PressureResult projectPressure(const PressureInputs& in, MacVelocity& u) {
                 double grad;
                 if (rl >= 0 && rh >= 0) grad = p[rh] - p[rl];
                 else if (rl >= 0)
-                    grad = (pInterface - p[rl]) /
+                    grad = (kInterfacePressure - p[rl]) /
                            ghostFraction(phi.getValue(lo), std::max(0.f, phi.getValue(hi)));
                 else
-                    grad = (p[rh] - pInterface) /
+                    grad = (p[rh] - kInterfacePressure) /
                            ghostFraction(phi.getValue(hi), std::max(0.f, phi.getValue(lo)));
                 it.setValue(float(it.getValue() - k * grad));
             }
