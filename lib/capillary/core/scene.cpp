@@ -406,6 +406,9 @@ Scene Loader::read(const YAML::Node& r) const {
     s.time.fps = number(r["time"]["fps"]);
     s.gravity = vec3(r["gravity"]);
     s.fluid.density = number(r["fluid"]["density"]);
+    s.fluid.surfaceTension = number(r["fluid"]["surface_tension"]);
+    s.fluid.curvature.smoothingIterations = integer(r["fluid"]["curvature"]["smoothing_iterations"]);
+    s.fluid.curvature.limit = number(r["fluid"]["curvature"]["limit"]);
     for (const YAML::Node& e : r["fluid"]["bodies"]) {
         const auto kv = *e.begin();
         FluidBody b;
@@ -424,6 +427,7 @@ Scene Loader::read(const YAML::Node& r) const {
     s.solver.transfer = v["transfer"].Scalar() == "flip" ? Transfer::Flip : Transfer::Apic;
     s.solver.flipRatio = number(v["flip_ratio"]);
     s.solver.cfl = number(v["cfl"]);
+    s.solver.capillaryCfl = number(v["capillary_cfl"]);
     s.solver.maxSubsteps = integer(v["max_substeps"]);
     s.solver.particlesPerCell = integer(v["particles_per_cell"]);
     s.solver.minParticlesPerCell = integer(v["min_particles_per_cell"]);

@@ -15,6 +15,9 @@
 //   gravity:  [gx,gy,gz] m/s^2 = [0,-9.81,0]
 //   fluid:
 //     density: kg/m^3 = 1000
+//     surface_tension: N/m = 0         (σ; water 0.072; 0 switches surface tension off)
+//     curvature: {smoothing_iterations: = 0 (Gaussian passes over φf before κ),
+//                 limit: 1/dx = 2      (|κ| ≤ limit/dx, see levelset/curvature.h)}
 //     bodies:                       # a list; each element has exactly one shape key
 //       - box:    {min: [..] m, max: [..] m, velocity: [..] m/s = [0,0,0],
 //                  angular_velocity: [..] rad/s = [0,0,0]}
@@ -28,6 +31,7 @@
 //     transfer: apic | flip = apic
 //     flip_ratio: [0,1] = 0.95        (FLIP/PIC blend; only with transfer: flip)
 //     cfl: (0, 10] = 1.0              (voxels a particle may move per substep)
+//     capillary_cfl: (0, 10] = 1.0    (c in dt ≤ c √(ρ dx³/(2πσ)), with surface tension)
 //     max_substeps: per frame = 1000
 //     particles_per_cell: = 8         (seeding density)
 //     min_particles_per_cell / max_particles_per_cell: = 0 / 16 (reseeding range; adding
@@ -85,6 +89,11 @@ struct Scene {
     Vec3d gravity{0, -9.81, 0};
     struct Fluid {
         double density = 1000;
+        double surfaceTension = 0;          // N/m; 0 = off
+        struct Curvature {
+            int smoothingIterations = 0;    // Gaussian passes over φf before κ
+            double limit = 2.0;             // |κ| ≤ limit / dx
+        } curvature;
         std::vector<FluidBody> bodies;
     } fluid;
     std::vector<Collider> colliders;
@@ -92,6 +101,7 @@ struct Scene {
         Transfer transfer = Transfer::Apic;
         double flipRatio = 0.95;
         double cfl = 1.0;
+        double capillaryCfl = 1.0;          // c in dt ≤ c √(ρ dx³ / (2πσ))
         int maxSubsteps = 1000;
         int particlesPerCell = 8;
         int minParticlesPerCell = 0;

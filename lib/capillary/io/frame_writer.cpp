@@ -22,6 +22,7 @@ void writeFrame(const std::string& dir, int frame, const Simulation& sim) {
     surface->setName("surface");
     surface->setGridClass(openvdb::GRID_LEVEL_SET);
     grids.push_back(surface);
+    grids.push_back(sim.pressure().deepCopy());
     grids.push_back(makePointDataGrid(sim.geometry(), sim.particles(), /*withVelocity=*/true));
     try {
         openvdb::io::File file(tmp.string());

@@ -3,7 +3,8 @@
 //   writeFrame(dir, frame, sim);   // dir/frame.0007.vdb
 //
 // The file holds the FloatGrid level set `surface` (world units, negative inside the
-// fluid) and the points grid `particles` with a Vec3f attribute `v` (m/s). It is written
+// fluid), the FloatGrid `pressure` (Pa at the fluid cells of the last pressure solve, air
+// at 0) and the points grid `particles` with a Vec3f attribute `v` (m/s). It is written
 // to a temporary name and renamed, so a reader never sees half a frame.
 #pragma once
 

@@ -2,6 +2,7 @@
 
 #include "capillary/geometry/analytic_shape.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace capillary {
@@ -21,10 +22,33 @@ openvdb::Vec3d samplePointInCell(const openvdb::Coord& c, int i, int perCell, ui
     return s;
 }
 
+namespace {
+// The body shrunk by `inset` (m) wherever its surface is a free surface; a box face on or
+// beyond a domain wall stays where it is (the fluid SDF meets walls exactly, mirrored).
+Shape insetShape(const GridGeometry& g, Shape s, double inset) {
+    if (s.kind == ShapeKind::Sphere) {
+        s.radius = std::max(0.0, s.radius - inset);
+        return s;
+    }
+    const openvdb::Vec3d lo = g.min(), hi = g.min() + g.dx() * g.cells().asVec3d();
+    const double tol = 1e-9 * g.dx();
+    for (size_t a = 0; a < 3; ++a) {
+        if (s.min[a] > lo[a] + tol) s.min[a] += inset;
+        if (s.max[a] < hi[a] - tol) s.max[a] -= inset;
+    }
+    return s;
+}
+}  // namespace
+
+double seedingInset(double particleRadiusVoxels, int particlesPerCell, double dx) {
+    const double spacing = 1.0 / std::cbrt(double(particlesPerCell));  // voxels
+    return std::max(0.0, particleRadiusVoxels - 0.5 * spacing) * dx;
+}
+
 void seedBodies(const GridGeometry& g, const std::vector<FluidBody>& bodies,
-                const SolidSet& solids, int perCell, Particles& particles) {
+                const SolidSet& solids, int perCell, double inset, Particles& particles) {
     for (const FluidBody& body : bodies) {
-        const Shape& s = body.shape;
+        const Shape s = insetShape(g, body.shape, inset);
         openvdb::Vec3d lo, hi, centre;
         if (s.kind == ShapeKind::Sphere) {
             centre = toVec(s.center);
@@ -33,7 +57,7 @@ void seedBodies(const GridGeometry& g, const std::vector<FluidBody>& bodies,
         } else {
             lo = toVec(s.min);
             hi = toVec(s.max);
-            centre = 0.5 * (lo + hi);
+            centre = 0.5 * (toVec(body.shape.min) + toVec(body.shape.max));
         }
         const openvdb::Coord clo = g.cellOf(lo), chi = g.cellOf(hi);
         const openvdb::Vec3d v = toVec(body.velocity), w = toVec(body.angularVelocity);

@@ -4,6 +4,13 @@
 // stratified on a k×k×k sub-lattice with jitter when particlesPerCell = k³ (8 → 2×2×2),
 // uniform otherwise; a candidate is kept when it is inside the body, inside the domain
 // and outside every solid. A body's velocity is v + ω × (x − centre).
+// The candidates fill the body inset by `inset` = (r − s/2)·dx (seedingInset) from its
+// free surfaces: the averaged-sphere fluid surface lies r (solver.particle_radius) beyond
+// the outermost particle centres, which sit s/2 inside the body (s the particle spacing,
+// dx/∛particlesPerCell). Seeding the full body put the surface 0.73 voxel outside it at
+// r = 1 (a 2 mm drop at 8 voxels per radius became 2.18 mm, its Laplace pressure and
+// Rayleigh period 8% and 14% off); inset, the surface starts on the body's (measured:
+// within 0.05 voxel). Box faces on the domain walls are not inset.
 //
 // Reseeding (after grid→particle): a cell whose centre lies at least `depth` inside the
 // fluid and that holds
@@ -32,8 +39,10 @@ inline double hashUniform(uint64_t key, uint64_t n) {
 // The i-th of `perCell` sample points in cell c, in index space (see the header).
 openvdb::Vec3d samplePointInCell(const openvdb::Coord& c, int i, int perCell, uint64_t seed);
 
+double seedingInset(double particleRadiusVoxels, int particlesPerCell, double dx);
+
 void seedBodies(const GridGeometry& g, const std::vector<FluidBody>& bodies,
-                const SolidSet& solids, int particlesPerCell, Particles& particles);
+                const SolidSet& solids, int particlesPerCell, double inset, Particles& particles);
 
 struct ReseedCounts { size_t added = 0, removed = 0; };
 

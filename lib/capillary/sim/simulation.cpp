@@ -2,6 +2,7 @@
 
 #include "capillary/geometry/solid_fractions.h"
 #include "capillary/grid/velocity_extrapolation.h"
+#include "capillary/levelset/curvature.h"
 #include "capillary/particles/advection.h"
 #include "capillary/particles/particle_density.h"
 #include "capillary/particles/seeding.h"
@@ -32,11 +33,16 @@ Simulation::Simulation(const Scene& scene)
     bandLayers_ = int(std::ceil(scene.solver.cfl)) + 3;
     sdfParams_.radiusVoxels = scene.solver.particleRadius;
     sdfParams_.searchRadiusVoxels = scene.solver.particleSearchRadius;
-    seedBodies(geometry_, scene.fluid.bodies, solids_, scene.solver.particlesPerCell, particles_);
+    seedBodies(geometry_, scene.fluid.bodies, solids_, scene.solver.particlesPerCell,
+               seedingInset(sdfParams_.radiusVoxels, scene.solver.particlesPerCell,
+                            geometry_.dx()),
+               particles_);
 
     // Initial divergence-free velocity for the first advection: the bodies' velocities
     // transferred to the grid and projected (without gravity). The projection's result
     // does not depend on dt (p scales as 1/dt), so the frame length stands in for it.
+    // No curvature yet: surface tension's σκ does not scale with dt and would kick the
+    // fluid by dt0·∇(σκ)/ρ; it enters with the first substep.
     const double dt0 = 1.0 / scene.time.fps;
     updateColliders();
     bins_.emplace(ParticleBins::build(geometry_, particles_));
@@ -48,9 +54,17 @@ Simulation::Simulation(const Scene& scene)
 }
 
 TimeStep Simulation::nextTimeStep(double timeToFrame) const {
-    return chooseTimeStep(maxParticleSpeed(), gravityMagnitude(scene_), geometry_.dx(),
-                          scene_.solver.cfl, timeToFrame, 1.0 / scene_.time.fps,
-                          scene_.solver.maxSubsteps);
+    StepLimits l;
+    l.maxSpeed = maxParticleSpeed();
+    l.gravity = gravityMagnitude(scene_);
+    l.dx = geometry_.dx();
+    l.cfl = scene_.solver.cfl;
+    l.density = scene_.fluid.density;
+    l.surfaceTension = scene_.fluid.surfaceTension;
+    l.capillaryCfl = scene_.solver.capillaryCfl;
+    l.frameLength = 1.0 / scene_.time.fps;
+    l.maxSubsteps = scene_.solver.maxSubsteps;
+    return chooseTimeStep(l, timeToFrame);
 }
 
 SubstepStats Simulation::substep(const TimeStep& ts) {
@@ -60,6 +74,7 @@ SubstepStats Simulation::substep(const TimeStep& ts) {
     { ScopedStage s(t, Stage::ColliderUpdate);      updateColliders(); }
     { ScopedStage s(t, Stage::AdvectParticles);     advectParticles(dt); }
     { ScopedStage s(t, Stage::FluidSdf);            buildFluidSdf(); }
+    { ScopedStage s(t, Stage::Curvature);           computeCurvature(); }
     { ScopedStage s(t, Stage::ParticlesToGrid);     particlesToGrid(dt); }
     { ScopedStage s(t, Stage::Pressure);            solvePressure(dt, stats); }
     { ScopedStage s(t, Stage::ExtrapolateVelocity); extrapolateVelocity(); }
@@ -96,6 +111,15 @@ void Simulation::advectParticles(double dt) {
 // 3. Fluid SDF from the particles.
 void Simulation::buildFluidSdf() { phi_ = capillary::buildFluidSdf(geometry_, particles_, sdfParams_); }
 
+// 5. Curvature of φf for the surface-tension boundary value (skipped without σ).
+void Simulation::computeCurvature() {
+    if (scene_.fluid.surfaceTension <= 0) return;
+    CurvatureParams p;
+    p.smoothingIterations = scene_.fluid.curvature.smoothingIterations;
+    p.limit = scene_.fluid.curvature.limit;
+    kappa_ = capillary::computeCurvature(geometry_, *phi_, p);
+}
+
 // 6. Particle→grid transfer (faces no particle reaches filled from their neighbours),
 // then gravity on every face.
 void Simulation::particlesToGrid(double dt) {
@@ -123,6 +147,7 @@ void Simulation::solvePressure(double dt, SubstepStats& stats) {
         scene_.solver.densityCorrection, dt);
     in.targetDivergence = target.get();
     const PressureResult r = projectPressure(in, u_);
+    pressure_ = r.pressure;
     stats.pressureIterations = r.solve.iterations;
     stats.pressureResidual = r.solve.residual;
 }
@@ -137,6 +162,8 @@ PressureInputs Simulation::pressureInputs(double dt) const {
     in.density = scene_.fluid.density;
     in.dt = dt;
     in.solve.rtol = scene_.solver.pressureRtol;
+    in.surfaceTension = scene_.fluid.surfaceTension;
+    in.curvature = kappa_.get();
     return in;
 }
 

@@ -6,7 +6,7 @@
 //       SubstepStats s = sim.substep(ts);
 //   }
 //
-// Stages not built yet (contact angle, curvature, viscosity) arrive with their issues
+// Stages not built yet (contact angle, viscosity) arrive with their issues
 // and take their places in substep() between the ones here.
 #pragma once
 
@@ -58,6 +58,10 @@ public:
     Particles& particles() { return particles_; }
     const SolidSet& solids() const { return solids_; }
     const openvdb::FloatGrid& fluidSdf() const { return *phi_; }
+    // κ (1/m) near the surface, null when the scene has no surface tension.
+    const openvdb::FloatGrid* curvature() const { return kappa_.get(); }
+    // p (Pa) at the fluid cells from the last pressure solve.
+    const openvdb::FloatGrid& pressure() const { return *pressure_; }
     const MacVelocity& velocity() const { return u_; }
     const FluidCellIndex& fluidCells() const { return *cells_; }
     double lastDt() const { return lastDt_; }
@@ -75,6 +79,7 @@ private:
     void updateColliders();
     void advectParticles(double dt);
     void buildFluidSdf();
+    void computeCurvature();
     void particlesToGrid(double dt);
     void solvePressure(double dt, SubstepStats& stats);
     void extrapolateVelocity();
@@ -90,7 +95,7 @@ private:
     std::optional<ParticleBins> bins_;
     openvdb::MaskGrid::Ptr band_;
     std::array<openvdb::FloatGrid::Ptr, 3> weights_;
-    openvdb::FloatGrid::Ptr phi_;
+    openvdb::FloatGrid::Ptr phi_, kappa_, pressure_;
     MacVelocity u_, uOld_, mass_;
     std::unique_ptr<FluidCellIndex> cells_;
     double time_ = 0, lastDt_ = 0;

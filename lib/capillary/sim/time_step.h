@@ -1,10 +1,13 @@
 // capillary/sim/time_step.h — how long the next substep may be.
 //
-//   TimeStep ts = chooseTimeStep(maxSpeed, |g|, dx, cfl, timeToFrame, frameLength, maxSubsteps);
+//   TimeStep ts = chooseTimeStep(limits, timeToFrame);
 //
 // CFL: the largest dt with which a particle moving at u_max and accelerated by |g| moves
 // at most cfl·dx:   u_max dt + ½|g| dt² = cfl·dx
 //   → dt_cfl = (−u_max + sqrt(u_max² + 2|g| cfl dx)) / |g|      (cfl·dx/u_max when g = 0)
+// Capillary (with surface tension σ > 0): the explicit σκ boundary value is stable only
+// while dt resolves the fastest capillary wave the grid holds (Brackbill et al. 1992):
+//   dt_cap = c √(ρ dx³ / (2πσ))        c = solver.capillary_cfl
 // Frame: dt ≤ time to the next frame; when that is less than two steps the remainder is
 // halved, so the frame does not end on a sliver of a step.
 // max_substeps: dt ≥ frameLength / maxSubsteps; when this floor wins the CFL condition
@@ -13,13 +16,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace capillary {
 
-enum class StepLimit { Cfl, Frame, MaxSubsteps };
+enum class StepLimit { Cfl, Capillary, Frame, MaxSubsteps };
 
 inline const char* stepLimitName(StepLimit l) {
-    return l == StepLimit::Cfl ? "cfl" : l == StepLimit::Frame ? "frame" : "max_substeps";
+    switch (l) {
+        case StepLimit::Cfl: return "cfl";
+        case StepLimit::Capillary: return "capillary";
+        case StepLimit::Frame: return "frame";
+        case StepLimit::MaxSubsteps: return "max_substeps";
+    }
+    return "?";
 }
 
 struct TimeStep {
@@ -33,10 +43,24 @@ inline double cflTimeStep(double maxSpeed, double gravity, double dx, double cfl
     return (-maxSpeed + std::sqrt(maxSpeed * maxSpeed + 2 * gravity * d)) / gravity;
 }
 
-inline TimeStep chooseTimeStep(double maxSpeed, double gravity, double dx, double cfl,
-                               double timeToFrame, double frameLength, int maxSubsteps) {
-    TimeStep ts{cflTimeStep(maxSpeed, gravity, dx, cfl), StepLimit::Cfl};
-    const double floorDt = frameLength / maxSubsteps;
+inline double capillaryTimeStep(double density, double surfaceTension, double dx, double c) {
+    if (surfaceTension <= 0) return std::numeric_limits<double>::infinity();
+    return c * std::sqrt(density * dx * dx * dx / (2 * M_PI * surfaceTension));
+}
+
+// What limits a substep, from the scene and the current state.
+struct StepLimits {
+    double maxSpeed = 0, gravity = 0, dx = 0, cfl = 1;
+    double density = 1000, surfaceTension = 0, capillaryCfl = 1;
+    double frameLength = 1.0 / 24;
+    int maxSubsteps = 1000;
+};
+
+inline TimeStep chooseTimeStep(const StepLimits& l, double timeToFrame) {
+    TimeStep ts{cflTimeStep(l.maxSpeed, l.gravity, l.dx, l.cfl), StepLimit::Cfl};
+    const double cap = capillaryTimeStep(l.density, l.surfaceTension, l.dx, l.capillaryCfl);
+    if (cap < ts.dt) ts = {cap, StepLimit::Capillary};
+    const double floorDt = l.frameLength / l.maxSubsteps;
     if (ts.dt < floorDt) ts = {floorDt, StepLimit::MaxSubsteps};
     if (ts.dt >= timeToFrame) ts = {timeToFrame, StepLimit::Frame};
     else if (ts.dt > 0.5 * timeToFrame) ts = {0.5 * timeToFrame, StepLimit::Frame};

@@ -7,6 +7,7 @@
 #include <petscmat.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <optional>
 #include <vector>
 
@@ -31,8 +32,28 @@ struct PetscObjects {
     }
 };
 
-// p_Γ, the pressure at the free surface: 0 until surface tension supplies σκ.
-constexpr double kInterfacePressure = 0.0;
+// p_Γ = σκ_Γ, the pressure at the free surface between fluid cell f and air cell a (see
+// the header). One per thread: it holds an accessor.
+class InterfacePressure {
+public:
+    explicit InterfacePressure(const PressureInputs& in)
+        : sigma_(in.curvature ? in.surfaceTension : 0.0) {
+        if (sigma_ > 0) kappa_.emplace(in.curvature->getConstAccessor());
+    }
+    double at(const openvdb::Coord& f, const openvdb::Coord& a, double phiF, double phiA) const {
+        if (sigma_ <= 0) return 0.0;
+        float kf = 0, ka = 0;
+        const bool hasF = kappa_->probeValue(f, kf), hasA = kappa_->probeValue(a, ka);
+        if (!hasF) kf = ka;
+        if (!hasA) ka = kf;
+        const double theta = std::clamp(phiF / (phiF - phiA), 0.0, 1.0);
+        return sigma_ * ((1 - theta) * kf + theta * ka);
+    }
+
+private:
+    double sigma_;
+    std::optional<openvdb::FloatGrid::ConstAccessor> kappa_;
+};
 
 struct Row {
     int64_t row = -1;
@@ -48,8 +69,8 @@ Row assembleRow(const PressureInputs& in, const FluidCellIndex::Reader& rows,
                 const std::array<openvdb::FloatGrid::ConstAccessor, 3>& w,
                 const std::array<openvdb::FloatGrid::ConstAccessor, 3>& u,
                 const openvdb::FloatGrid::ConstAccessor& phi,
-                const openvdb::FloatGrid::ConstAccessor* targetDiv, const openvdb::Coord& c,
-                int64_t row) {
+                const openvdb::FloatGrid::ConstAccessor* targetDiv,
+                const InterfacePressure& pGamma, const openvdb::Coord& c, int64_t row) {
     const GridGeometry& g = *in.geometry;
     const double scale = in.density * g.dx() / in.dt;
     Row r;
@@ -72,9 +93,10 @@ Row assembleRow(const PressureInputs& in, const FluidCellIndex::Reader& rows,
                 r.cols[r.n] = j;
                 r.vals[r.n++] = -wf;
             } else {
-                const double theta = ghostFraction(phiC, std::max(0.0, double(phi.getValue(nb))));
+                const double phiNb = std::max(0.0, double(phi.getValue(nb)));
+                const double theta = ghostFraction(phiC, phiNb);
                 diag += wf / theta;
-                r.rhs += wf / theta * kInterfacePressure;
+                r.rhs += wf / theta * pGamma.at(c, nb, phiC, phiNb);
                 r.touchesAir = true;
             }
         }
@@ -119,12 +141,13 @@ PressureResult projectPressure(const PressureInputs& in, MacVelocity& u) {
         auto phi = in.phi->getConstAccessor();
         std::optional<openvdb::FloatGrid::ConstAccessor> target;
         if (in.targetDivergence) target.emplace(in.targetDivergence->getConstAccessor());
+        const InterfacePressure pGamma(in);
         for (auto leaf = range.begin(); leaf; ++leaf)
             for (auto it = leaf->cbeginValueOn(); it; ++it) {
                 const int row = it.getValue();
                 if (row < rStart || row >= rEnd) continue;
                 local[size_t(row - rStart)] = assembleRow(in, rows, w, uAcc, phi, target ? &*target : nullptr,
-                                                            it.getCoord(), row);
+                                                            pGamma, it.getCoord(), row);
             }
     });
 
@@ -187,6 +210,7 @@ PressureResult projectPressure(const PressureInputs& in, MacVelocity& u) {
             FluidCellIndex::Reader rows = cells.reader();
             auto w = (*in.faceWeights)[a]->getConstAccessor();
             auto phi = in.phi->getConstAccessor();
+            const InterfacePressure pGamma(in);
             for (auto it = leaf.beginValueOn(); it; ++it) {
                 const openvdb::Coord hi = it.getCoord();
                 if (w.getValue(hi) <= 0) continue;
@@ -196,12 +220,13 @@ PressureResult projectPressure(const PressureInputs& in, MacVelocity& u) {
                 if (rl < 0 && rh < 0) continue;
                 double grad;
                 if (rl >= 0 && rh >= 0) grad = p[rh] - p[rl];
-                else if (rl >= 0)
-                    grad = (kInterfacePressure - p[rl]) /
-                           ghostFraction(phi.getValue(lo), std::max(0.f, phi.getValue(hi)));
-                else
-                    grad = (p[rh] - kInterfacePressure) /
-                           ghostFraction(phi.getValue(hi), std::max(0.f, phi.getValue(lo)));
+                else if (rl >= 0) {
+                    const double pf = phi.getValue(lo), pa = std::max(0.f, phi.getValue(hi));
+                    grad = (pGamma.at(lo, hi, pf, pa) - p[rl]) / ghostFraction(pf, pa);
+                } else {
+                    const double pf = phi.getValue(hi), pa = std::max(0.f, phi.getValue(lo));
+                    grad = (p[rh] - pGamma.at(hi, lo, pf, pa)) / ghostFraction(pf, pa);
+                }
                 it.setValue(float(it.getValue() - k * grad));
             }
         });

@@ -1,0 +1,126 @@
+// Curvature of a level set (levelset/curvature.h) against spheres and cylinders.
+//
+// Reference: for an exact signed distance φ to a sphere of radius R the level set through
+// a cell is a sphere of radius R + φ, so κ = 2/(R + φ) there (1/(R + φ) for a cylinder).
+// At the cells within one voxel of the surface the second-order central differences must
+// agree within 1% on average and 3% everywhere at R = 8 voxels (truncation error
+// O(dx²/R²)), and the clamp must bound |κ| at limit/dx.
+#include "capillary/levelset/curvature.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace capillary;
+
+namespace {
+
+// The exact distance to a sphere (axis < 0) or to a cylinder along `axis`, radius R.
+openvdb::FloatGrid::Ptr exactSdf(const GridGeometry& g, double R, int axis,
+                                 const openvdb::Vec3d& centre = openvdb::Vec3d(0.0)) {
+    const double dx = g.dx();
+    auto phi = openvdb::FloatGrid::create(float(3 * dx));
+    phi->setTransform(g.transform());
+    phi->setGridClass(openvdb::GRID_LEVEL_SET);
+    auto acc = phi->getAccessor();
+    const openvdb::Coord n = g.cells();
+    for (int i = -2; i < n[0] + 2; ++i)
+        for (int j = -2; j < n[1] + 2; ++j)
+            for (int k = -2; k < n[2] + 2; ++k) {
+                openvdb::Vec3d x = g.transform()->indexToWorld(openvdb::Coord(i, j, k)) - centre;
+                if (axis >= 0) x[axis] = 0;
+                const double d = x.length() - R;
+                if (std::abs(d) < 3 * dx) acc.setValue({i, j, k}, float(d));
+                else acc.setValueOff({i, j, k}, float(d < 0 ? -3 * dx : 3 * dx));
+            }
+    return phi;
+}
+
+struct Stats {
+    double mean = 0, maxRelErr = 0;
+    int n = 0;
+};
+
+// κ against (dimension)/(R + φ) over the cells within one voxel of the surface whose
+// coordinate along `axis` (a cylinder's) is within `axialCells` of 0.
+Stats compare(const openvdb::FloatGrid& phi, const openvdb::FloatGrid& kappa, double dx,
+              double R, double dimension, int axis = -1, int axialCells = 0) {
+    Stats s;
+    auto k = kappa.getConstAccessor();
+    for (auto it = phi.cbeginValueOn(); it; ++it) {
+        if (std::abs(*it) >= dx) continue;
+        if (axis >= 0 && std::abs(kappa.transform().indexToWorld(it.getCoord())[axis]) >
+                             axialCells * dx)
+            continue;
+        const double expected = dimension / (R + *it);
+        float v = 0;
+        EXPECT_TRUE(k.probeValue(it.getCoord(), v)) << "no curvature at " << it.getCoord();
+        s.mean += v / expected;
+        s.maxRelErr = std::max(s.maxRelErr, std::abs(v / expected - 1));
+        ++s.n;
+    }
+    s.mean /= std::max(1, s.n);
+    return s;
+}
+
+GridGeometry geometryAround(double halfExtent, double dx) {
+    return GridGeometry({-halfExtent, -halfExtent, -halfExtent},
+                        {halfExtent, halfExtent, halfExtent}, dx);
+}
+
+}  // namespace
+
+TEST(Curvature, SphereIsTwoOverR) {
+    const double dx = 1e-4, R = 8 * dx;
+    const GridGeometry g = geometryAround(12 * dx, dx);
+    const auto phi = exactSdf(g, R, -1, openvdb::Vec3d(0.3 * dx, 0.1 * dx, 0));
+    const auto kappa = computeCurvature(g, *phi, {});
+    const Stats s = compare(*phi, *kappa, dx, R, 2);
+    std::printf("sphere R = 8 dx: mean kappa/(2/(R+phi)) = %.4f, max error %.2f%% over %d cells\n",
+                s.mean, 100 * s.maxRelErr, s.n);
+    ASSERT_GT(s.n, 100);
+    EXPECT_NEAR(s.mean, 1.0, 0.01);
+    EXPECT_LT(s.maxRelErr, 0.03);
+}
+
+TEST(Curvature, CylinderIsOneOverR) {
+    const double dx = 1e-4, R = 8 * dx;
+    const GridGeometry g = geometryAround(12 * dx, dx);
+    const auto phi = exactSdf(g, R, /*axis=*/2);
+    const auto kappa = computeCurvature(g, *phi, {});
+    const Stats s = compare(*phi, *kappa, dx, R, 1, /*axis=*/2, /*axialCells=*/10);
+    std::printf("cylinder R = 8 dx: mean kappa/(1/(R+phi)) = %.4f, max error %.2f%%\n", s.mean,
+                100 * s.maxRelErr);
+    ASSERT_GT(s.n, 100);
+    EXPECT_NEAR(s.mean, 1.0, 0.01);
+    EXPECT_LT(s.maxRelErr, 0.03);
+}
+
+TEST(Curvature, ClampedAtLimitOverDx) {
+    // A sphere of half a voxel: κ = 4/dx unclamped, bounded by limit/dx.
+    const double dx = 1e-4;
+    const GridGeometry g = geometryAround(6 * dx, dx);
+    const auto phi = exactSdf(g, 0.5 * dx, -1);
+    CurvatureParams p;
+    p.limit = 1.5;
+    const auto kappa = computeCurvature(g, *phi, p);
+    double maxAbs = 0;
+    for (auto it = kappa->cbeginValueOn(); it; ++it) maxAbs = std::max(maxAbs, double(std::abs(*it)));
+    EXPECT_LE(maxAbs, 1.5 / dx * (1 + 1e-6));
+    EXPECT_GE(maxAbs, 1.5 / dx * (1 - 1e-6));  // the clamp is reached: unclamped is 4/dx
+}
+
+TEST(Curvature, SmoothingKeepsSphereCurvature) {
+    // One Gaussian pass moves the surface inward by ~dx²/R: κ rises by a few per cent at
+    // R = 8 dx, never enough to change the sign or the order of magnitude.
+    const double dx = 1e-4, R = 8 * dx;
+    const GridGeometry g = geometryAround(12 * dx, dx);
+    const auto phi = exactSdf(g, R, -1);
+    CurvatureParams p;
+    p.smoothingIterations = 1;
+    const auto kappa = computeCurvature(g, *phi, p);
+    const Stats s = compare(*phi, *kappa, dx, R, 2);
+    std::printf("sphere R = 8 dx, 1 smoothing pass: mean kappa/(2/(R+phi)) = %.4f, max error %.2f%%\n",
+                s.mean, 100 * s.maxRelErr);
+    EXPECT_NEAR(s.mean, 1.0, 0.05);
+}

@@ -1,0 +1,57 @@
+// A static drop: Laplace's pressure jump 2σ/R and the spurious currents.
+//
+// Reference: a drop of radius R at rest, no gravity, holds p_inside − p_outside = 2σ/R
+// (Laplace); the air is at p = 0 in this free-surface solver. R = 2 mm water (2σ/R = 72 Pa).
+// The jump is the mean pressure over the cells within R/2 of the centre, averaged over
+// substeps 101-200 (the particle SDF's noise makes single substeps scatter by ~5%).
+// Tolerances (issue 7): within 5% at R/dx = 8 and within 2% at R/dx = 16.
+// Spurious currents: U* = |u|max √(ρD/σ) after 200 substeps, printed; asserted only to stay
+// below 1 (a FLIP solver whose curvature comes from a particle SDF sits near 0.1-10; the
+// best VOF codes reach round-off), so that a blow-up fails. docs/validation.md has the
+// resolution and time-step study.
+#include "drop_util.h"
+
+#include <gtest/gtest.h>
+
+using namespace capillary;
+
+namespace {
+
+struct StaticDropResult {
+    double jump = 0, surfaceRadius = 0, uStar = 0;
+};
+
+StaticDropResult runStaticDrop(double R, double cellsPerRadius) {
+    const double dx = R / cellsPerRadius;
+    Simulation sim(test::sceneFrom(test::octantScene(
+        1.5 * R, dx, fmt::format("    - sphere: {{center: [0, 0, 0], radius: {}}}", R))));
+    StaticDropResult r;
+    int n = 0;
+    test::runSubsteps(sim, 200, [&](const SubstepStats& s) {
+        if (s.step <= 100) return;
+        r.jump += test::meanPressureWithin(sim, 0.5 * R);
+        r.surfaceRadius += test::volumeRadius(s.volume);
+        ++n;
+    });
+    r.jump /= n;
+    r.surfaceRadius /= n;
+    r.uStar = test::spuriousCurrent(sim.maxParticleSpeed(), 2 * R);
+    return r;
+}
+
+void check(double cellsPerRadius, double tolerance) {
+    const double R = 0.002, expected = 2 * test::kWaterSigma / R;
+    const StaticDropResult r = runStaticDrop(R, cellsPerRadius);
+    std::printf("R/dx = %g: jump %.2f Pa vs 2 sigma/R = %.2f Pa (%+.2f%%); surface radius "
+                "%.4f mm (2 sigma/R_surface = %.2f Pa); U* = %.3g after 200 substeps\n",
+                cellsPerRadius, r.jump, expected, 100 * (r.jump / expected - 1),
+                1e3 * r.surfaceRadius, 2 * test::kWaterSigma / r.surfaceRadius, r.uStar);
+    EXPECT_NEAR(r.jump / expected, 1.0, tolerance);
+    EXPECT_LT(r.uStar, 1.0);
+}
+
+}  // namespace
+
+TEST(StaticDrop, LaplacePressureWithinFivePercentAtEightCellsPerRadius) { check(8, 0.05); }
+
+TEST(StaticDrop, LaplacePressureWithinTwoPercentAtSixteenCellsPerRadius) { check(16, 0.02); }
