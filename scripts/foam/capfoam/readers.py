@@ -111,8 +111,10 @@ def capillary_frames(out_dir):
     return sorted(frames)
 
 
-def read_vdb(path, time, grid_name="surface"):
-    """One Snapshot from a .vdb file's level set `grid_name` (world units, negative inside)."""
+def read_vdb(path, time, grid_name="surface", domain=None):
+    """One Snapshot from a .vdb file's level set `grid_name` (world units, negative inside).
+    domain = (lo, hi): keep only the interface and cells inside that box (capillary's
+    fluid SDF continues, mirrored, a few cells beyond the domain walls)."""
     import pyopenvdb as vdb
     grid = vdb.read(str(path), grid_name)
     dx = float(grid.transform.voxelSize()[0])
@@ -126,8 +128,14 @@ def read_vdb(path, time, grid_name="surface"):
     ijk = np.stack(np.meshgrid(*[np.arange(a, b + 1) for a, b in zip(lo, hi)], indexing="ij"), -1)
     ijk = ijk.reshape(-1, 3)
     keep = frac > 0
-    # world = indexToWorld(ijk) for the (axis-aligned, uniform) linear transforms capillary writes
     origin = np.array(grid.transform.indexToWorld((0, 0, 0)))
+    if domain is not None:
+        lo_w, hi_w = (np.asarray(v, dtype=float) for v in domain)
+        cen = origin + ijk * dx
+        keep &= np.all((cen > lo_w) & (cen < hi_w), axis=1)
+        verts = np.asarray(verts, dtype=float).reshape(-1, 3)
+        verts = verts[np.all((verts >= lo_w - 1e-9) & (verts <= hi_w + 1e-9), axis=1)]
+    # world = indexToWorld(ijk) for the (axis-aligned, uniform) linear transforms capillary writes
     centres = origin + ijk[keep] * dx
     pressure = None
     try:                                           # optional: a `pressure` FloatGrid on the same
@@ -144,5 +152,27 @@ def read_vdb(path, time, grid_name="surface"):
 
 
 def read_capillary(out_dir, fps):
-    """Snapshots of capillary's DIR/frame.NNNN.vdb; frame N is at time N/fps."""
-    return [read_vdb(p, n / fps) for n, p in capillary_frames(out_dir)]
+    """Snapshots of capillary's DIR/frame.NNNN.vdb; frame N is at time N/fps. The frames
+    hold no velocities, so `speed` is stats.csv's max_speed of the frame's last substep
+    (one value), when DIR/stats.csv is there."""
+    run = pathlib.Path(out_dir) / "run.json"
+    domain = None
+    if run.is_file():                      # the scene as run: crop to its domain
+        import json
+        import yaml
+        scene = json.loads(run.read_text()).get("scene") or {}
+        scene = yaml.safe_load(scene) if isinstance(scene, str) else scene
+        d = (scene or {}).get("domain")
+        if d:
+            domain = (d["min"], d["max"])
+    snaps = [read_vdb(p, n / fps, domain=domain) for n, p in capillary_frames(out_dir)]
+    stats = pathlib.Path(out_dir) / "stats.csv"
+    if stats.is_file():
+        import csv
+        with open(stats) as f:
+            rows = [(float(r["time"]), float(r["max_speed"])) for r in csv.DictReader(f)]
+        for s in snaps:
+            before = [v for t, v in rows if t <= s.time * (1 + 1e-9)]
+            if before:
+                s.speed = np.array([before[-1]])
+    return snaps
