@@ -1,8 +1,6 @@
 # oscillating-drop — a free drop (volume of a 1 mm-radius sphere) oscillating in its
 # l = 2 mode, gravity off: Rayleigh's period 2 pi / sqrt(24 sigma / (R^3 (3 rho + 2 rho_air)))
 # = 8.3 ms (README.md).
-# NEEDS the surface-tension feature (fluid.surface_tension); until it lands capillary-run
-# rejects this file with an "unknown key" error and scripts/foam/run_capillary.py reports that.
 # The OpenFOAM side starts at rest from r = R (1 + 0.15 P2(cos phi)).  Scenes have boxes
 # and spheres only, so this one starts at rest from the union of two spheres of radius
 # 0.912 mm whose centres are 0.392 mm apart along y: a prolate drop, polar radius 1.108 mm,

@@ -1,7 +1,5 @@
 # static-drop — a free 1 mm-radius drop at rest, gravity off: Laplace pressure
 # 2 sigma / R = 144 Pa and the spurious currents that a discrete surface tension leaves.
-# NEEDS the surface-tension feature (fluid.surface_tension); until it lands capillary-run
-# rejects this file with an "unknown key" error and scripts/foam/run_capillary.py reports that.
 domain: {min: [-0.0016, -0.0016, -0.0016], max: [0.0016, 0.0016, 0.0016], dx: 1.0e-4}
 time: {end: 0.05, fps: 200}
 gravity: [0, 0, 0]
