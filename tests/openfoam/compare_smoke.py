@@ -1,7 +1,8 @@
 #!/usr/bin/python3
-"""CI: the comparison end to end on a smoke run — run_capillary.py (which today reports
-that this solver cannot run the case yet, exit status 3) then compare.py, which must
-write the report with the capillary side shown as missing or present, not crash.
+"""CI: the comparison end to end on a smoke run — run_capillary.py (a short run of this
+solver, one frame: --set time.end=<one frame>; or, for a case it cannot run yet, the
+report of that, exit status 3) then compare.py, which must write the report with the
+capillary side shown as missing or present, not crash.
 
   tests/openfoam/compare_smoke.py CASE --work DIR      (DIR holds the case's smoke run)
   tests/openfoam/compare_smoke.py sessile-drop --work DIR --fake-capillary
@@ -31,7 +32,11 @@ def main():
         fake_capillary(args.case, args.work)
         cap = subprocess.CompletedProcess([], 0)
     else:
-        cap = subprocess.run([PY, str(ROOT / "scripts/foam/run_capillary.py"), args.case, "--work", args.work],
+        import yaml
+        scene = yaml.safe_load((ROOT / "cases" / args.case / "scene.yaml").read_text())
+        frame = 1.0 / float((scene.get("time") or {}).get("fps", 24))
+        cap = subprocess.run([PY, str(ROOT / "scripts/foam/run_capillary.py"), args.case, "--work", args.work,
+                              "--set", f"time.end={frame:.9g}"],
                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         print(cap.stdout.strip())
         if cap.returncode not in (0, 3):

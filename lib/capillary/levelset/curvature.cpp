@@ -1,6 +1,6 @@
 #include "capillary/levelset/curvature.h"
 
-#include <openvdb/tools/LevelSetFilter.h>
+#include <openvdb/tools/Filter.h>
 #include <openvdb/tree/LeafManager.h>
 
 #include <algorithm>
@@ -47,8 +47,8 @@ openvdb::FloatGrid::Ptr computeCurvature(const GridGeometry& g, const openvdb::F
     FloatGrid::Ptr smoothed;
     if (params.smoothingIterations > 0) {
         smoothed = phi.deepCopy();
-        tools::LevelSetFilter<FloatGrid> filter(*smoothed);
-        for (int i = 0; i < params.smoothingIterations; ++i) filter.gaussian(/*width=*/1);
+        tools::Filter<FloatGrid> filter(*smoothed);
+        filter.mean(/*width=*/1, params.smoothingIterations);
         source = smoothed.get();
     }
 

@@ -47,8 +47,18 @@ double seedingInset(double particleRadiusVoxels, int particlesPerCell, double dx
 
 void seedBodies(const GridGeometry& g, const std::vector<FluidBody>& bodies,
                 const SolidSet& solids, int perCell, double inset, Particles& particles) {
-    for (const FluidBody& body : bodies) {
-        const Shape s = insetShape(g, body.shape, inset);
+    std::vector<Shape> shapes;
+    for (const FluidBody& body : bodies) shapes.push_back(insetShape(g, body.shape, inset));
+    // Overlapping bodies: a point belongs to the first body that contains it (every body
+    // draws the same candidates in a cell, so overlaps would otherwise seed them twice).
+    auto inEarlierBody = [&](size_t b, const openvdb::Vec3d& x) {
+        for (size_t e = 0; e < b; ++e)
+            if (signedDistance(shapes[e], x) < 0) return true;
+        return false;
+    };
+    for (size_t b = 0; b < bodies.size(); ++b) {
+        const FluidBody& body = bodies[b];
+        const Shape& s = shapes[b];
         openvdb::Vec3d lo, hi, centre;
         if (s.kind == ShapeKind::Sphere) {
             centre = toVec(s.center);
@@ -70,7 +80,7 @@ void seedBodies(const GridGeometry& g, const std::vector<FluidBody>& bodies,
                     const openvdb::Coord c(i, j, k);
                     for (int n = 0; n < perCell; ++n) {
                         const openvdb::Vec3d x = g.indexToWorld(samplePointInCell(c, n, perCell, 0));
-                        if (signedDistance(s, x) >= 0) continue;
+                        if (signedDistance(s, x) >= 0 || inEarlierBody(b, x)) continue;
                         if (!solids.empty() && solids.phi(x) <= 0) continue;
                         const openvdb::Vec3d vel = v + w.cross(x - centre);
                         particles.add(openvdb::Vec3f(x), openvdb::Vec3f(vel), C);

@@ -3,7 +3,8 @@
 // Seeding: every cell that may overlap a body gets `particlesPerCell` candidates,
 // stratified on a k×k×k sub-lattice with jitter when particlesPerCell = k³ (8 → 2×2×2),
 // uniform otherwise; a candidate is kept when it is inside the body, inside the domain
-// and outside every solid. A body's velocity is v + ω × (x − centre).
+// and outside every solid; where bodies overlap, it belongs to the first of them. A
+// body's velocity is v + ω × (x − centre).
 // The candidates fill the body inset by `inset` = (r − s/2)·dx (seedingInset) from its
 // free surfaces: the averaged-sphere fluid surface lies r (solver.particle_radius) beyond
 // the outermost particle centres, which sit s/2 inside the body (s the particle spacing,

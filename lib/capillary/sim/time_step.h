@@ -7,7 +7,12 @@
 //   → dt_cfl = (−u_max + sqrt(u_max² + 2|g| cfl dx)) / |g|      (cfl·dx/u_max when g = 0)
 // Capillary (with surface tension σ > 0): the explicit σκ boundary value is stable only
 // while dt resolves the fastest capillary wave the grid holds (Brackbill et al. 1992):
-//   dt_cap = c √(ρ dx³ / (2πσ))        c = solver.capillary_cfl
+//   dt_cap = c √(ρ dx³ / (2πσ))        c = solver.capillary_cfl, default 0.5
+// Brackbill's bound is c = 1 with the mean density of the two fluids; a free surface has
+// no air mass, the mean is ρ/2, and the bound becomes c = 1/√2. Measured (static drop,
+// R = 8 voxels, 2000 substeps; docs/surface-tension.md): c = 1 lets the kinetic energy
+// grow ×7.8 and the volume wander by 14%, c = 0.7 by 7%, c = 0.5 stays at its early level
+// with the volume within 3%.
 // Frame: dt ≤ time to the next frame; when that is less than two steps the remainder is
 // halved, so the frame does not end on a sliver of a step.
 // max_substeps: dt ≥ frameLength / maxSubsteps; when this floor wins the CFL condition
@@ -51,7 +56,7 @@ inline double capillaryTimeStep(double density, double surfaceTension, double dx
 // What limits a substep, from the scene and the current state.
 struct StepLimits {
     double maxSpeed = 0, gravity = 0, dx = 0, cfl = 1;
-    double density = 1000, surfaceTension = 0, capillaryCfl = 1;
+    double density = 1000, surfaceTension = 0, capillaryCfl = 0.5;
     double frameLength = 1.0 / 24;
     int maxSubsteps = 1000;
 };
