@@ -4,23 +4,28 @@
 Every drop is one octant (tests/physics/drop_util.h): centred on the domain's lower
 corner, domain [0, L]^3, zero gravity; the free-slip walls mirror the fluid SDF, so the
 octant is the whole drop at 1/8 of the cost (stats.csv volume x 8 is the drop's).
-Water, R = 2 mm, sigma = 0.072 N/m, rho = 1000 kg/m^3; dt_cap = sqrt(rho dx^3/(2 pi sigma)).
+Water, R = 2 mm, sigma = 0.072 N/m, rho = 1000 kg/m^3; dt_cap = sqrt(rho dx^3/(2 pi sigma)),
+a substep is c dt_cap (solver.capillary_cfl = c, default 0.5).
 
-  static   R/dx = 8, 12.8, 16, 24; 200 substeps of dt_cap. Laplace jump = mean pressure
-           over fluid cells within R/2 of the origin, averaged over the second half of the
-           frames, vs 2 sigma/R = 72 Pa; U* = max_speed sqrt(rho D/sigma), D = 2R.
-  dt       R/dx = 8, capillary_cfl = 1, 2, 4, each for the simulated time of 2000
-           substeps at c = 1 (so 2000, 1000, >= 500 substeps: the CFL limit may cut).
-  smooth   R/dx = 8, fluid.curvature.smoothing_iterations = 1, same run as dt c = 1.
+  static   R/dx = 8, 12.8, 16, 24; 200 substeps at the default c (100 dt_cap). Laplace jump =
+           mean pressure over fluid cells within R/2 of the origin, averaged over the second
+           half of the frames, vs 2 sigma/R = 72 Pa; U* = max_speed sqrt(rho D/sigma), D = 2R.
+  long     R/dx = 16, 24 (--long-res) for the simulated time of R/dx = 8's 200 substeps
+           (18.4-18.6 ms; 560 and 1040 substeps in whole frames): equal time, not equal steps.
+  dt       R/dx = 8, capillary_cfl = 0.25, 0.5, 0.7, 1, 2, each for the simulated time of
+           2000 substeps at c = 0.5 (1000 dt_cap = 186 ms; the CFL limit may cut steps).
+  smooth   R/dx = 8, fluid.curvature.smoothing_iterations = 1, otherwise the dt c = 0.5 run.
   osc      R/dx = 8, 16, 24: union of spheres radius 0.95258 R at y = +-0.1 R (the mirror
-           makes the second), L = 1.6 R, 1.5 Rayleigh periods; period from the zero
-           crossings of (polar - equatorial extent) - mean, vs T = 2 pi sqrt(rho R^3/(8 sigma)).
+           makes the second), L = 1.6 R, 1.5 Rayleigh periods at the default c; period from
+           the zero crossings of (polar - equatorial extent) - mean, vs
+           T = 2 pi sqrt(rho R^3/(8 sigma)).
 
-Frames are written every k substeps (frame length k dt_cap (1 - 1e-9), so frames never
-shorten a step). Results: docs/figures/surface_tension_study.json and PNG plots there.
+Frames are written every k substeps (frame length k c dt_cap (1 - 1e-9), so frames never
+shorten a step). Results: docs/figures/surface_tension_study.json and PNG plots there;
+the JSON records the commit and whether lib/ or drivers/ had uncommitted changes.
 
 Usage:
-  /usr/bin/python3 scripts/surface_tension_study.py                 # everything (~7 min wall, ~8 min CPU)
+  /usr/bin/python3 scripts/surface_tension_study.py                 # everything (~20 min wall and CPU)
   /usr/bin/python3 scripts/surface_tension_study.py --only static,osc --work /tmp/st
   /usr/bin/python3 scripts/surface_tension_study.py --reuse         # re-analyse finished runs
   /usr/bin/python3 scripts/surface_tension_study.py --static-res 8 12.8 16 --osc-res 8 16
@@ -41,6 +46,7 @@ DRIVER = ROOT / "build/drivers/capillary-run"
 RHO, SIGMA, R = 1000.0, 0.072, 0.002
 LAPLACE = 2 * SIGMA / R                                        # 72 Pa
 RAYLEIGH = 2 * math.pi * math.sqrt(RHO * R ** 3 / (8 * SIGMA))  # 23.42 ms
+C_DEFAULT = 0.5                                                # solver.capillary_cfl default
 
 
 def dt_cap(dx):
@@ -51,9 +57,9 @@ def u_star(speed):
     return speed * math.sqrt(RHO * 2 * R / SIGMA)
 
 
-def scene_yaml(extent, dx, bodies, frame_steps, frames):
-    """An octant scene whose frames are `frame_steps` capillary steps long."""
-    frame = frame_steps * dt_cap(dx) * (1 - 1e-9)
+def scene_yaml(extent, dx, bodies, frame_steps, frames, c=C_DEFAULT):
+    """An octant scene whose frames are `frame_steps` substeps of c dt_cap long."""
+    frame = frame_steps * c * dt_cap(dx) * (1 - 1e-9)
     body_lines = "\n".join(f"    - sphere: {{center: {c}, radius: {r!r}}}" for c, r in bodies)
     return (f"domain: {{min: [0, 0, 0], max: [{extent!r}, {extent!r}, {extent!r}], dx: {dx!r}}}\n"
             f"time: {{end: {frames * frame!r}, fps: {1 / frame!r}}}\n"
@@ -144,18 +150,25 @@ def summary(out, status):
     return s, st
 
 
-def static_drop(work, n, steps, reuse, sets=(), name=None, frame_steps=5):
-    """`steps` and `frame_steps` count steps of dt_cap (c = 1): the simulated time."""
+def static_drop(work, n, duration, reuse, sets=(), name=None, c=C_DEFAULT, nframes=40):
+    """A static drop for `duration` seconds at capillary_cfl c, ~nframes frames of whole
+    substeps (the simulated time is rounded to whole frames)."""
     dx = R / n
-    yaml = scene_yaml(1.5 * R, dx, [([0, 0, 0], R)], frame_steps, steps // frame_steps)
+    steps = round(duration / (c * dt_cap(dx)))
+    frame_steps = max(1, round(steps / nframes))
+    yaml = scene_yaml(1.5 * R, dx, [([0, 0, 0], R)], frame_steps, round(steps / frame_steps), c)
+    if c != C_DEFAULT:
+        sets = [f"solver.capillary_cfl={c:g}"] + list(sets)
     out, status = run(work, name or f"static-{n:g}", yaml, sets, reuse)
     s, st = summary(out, status)
-    s |= {"R_over_dx": n, "dx": dx, "dt_cap": dt_cap(dx), "sets": list(sets)}
+    s |= {"R_over_dx": n, "dx": dx, "dt_cap": dt_cap(dx), "sets": list(sets), "capillary_cfl": c,
+          "frame_steps": frame_steps}
     fs = frames(out)[1:]
     if fs:
         late = fs[len(fs) // 2:]
         jumps = [mean_pressure_within(p, 0.5 * R) for p in late]
         s["laplace_jump_pa"] = float(np.mean(jumps))
+        s["laplace_jump_frame_std_pa"] = float(np.std(jumps))
         s["laplace_error"] = s["laplace_jump_pa"] / LAPLACE - 1
         s["laplace_jump_frames"] = [int(p.name.split(".")[1]) for p in (late[0], late[-1])]
         if st is not None:
@@ -179,8 +192,9 @@ def static_drop(work, n, steps, reuse, sets=(), name=None, frame_steps=5):
 
 def oscillating_drop(work, n, reuse, periods=1.5):
     dx = R / n
-    k = max(1, round(5e-4 / dt_cap(dx)))                 # a frame every ~0.5 ms
-    nframes = math.ceil(periods * RAYLEIGH / (k * dt_cap(dx)))
+    step = C_DEFAULT * dt_cap(dx)
+    k = max(1, round(5e-4 / step))                        # a frame every ~0.5 ms
+    nframes = math.ceil(periods * RAYLEIGH / (k * step))
     yaml = scene_yaml(1.6 * R, dx, [([0, 0.1 * R, 0], 0.95258 * R)], k, nframes)
     out, status = run(work, f"osc-{n:g}", yaml, (), reuse)
     s, st = summary(out, status)
@@ -190,7 +204,7 @@ def oscillating_drop(work, n, reuse, periods=1.5):
     t, d = [], []
     for p in frames(out):
         acc = vdb.read(str(p), "surface").getConstAccessor()
-        t.append(int(p.name.split(".")[1]) * k * dt_cap(dx) * (1 - 1e-9))
+        t.append(int(p.name.split(".")[1]) * k * step * (1 - 1e-9))
         d.append(surface_extent(acc, dx, 1, cells) - surface_extent(acc, dx, 0, cells))
     t, d = np.array(t), np.array(d)
     a = d - np.nanmean(d)
@@ -202,7 +216,10 @@ def oscillating_drop(work, n, reuse, periods=1.5):
                 crossings.append(c)
     s["crossings_ms"] = [1e3 * c for c in crossings]
     # one l = 2 mode crosses its mean twice a period: more crossings are noise
-    s["oscillation_clean"] = len(crossings) <= 2 * periods + 1
+    # ... and half periods of one mode are alike: uneven spacings are noise too
+    gaps = np.diff(crossings)
+    s["oscillation_clean"] = bool(len(crossings) <= 2 * periods + 1
+                                  and (len(gaps) < 2 or gaps.max() < 1.5 * gaps.min()))
     if len(crossings) >= 2:
         s["period_ms"] = 1e3 * 2 * (crossings[-1] - crossings[0]) / (len(crossings) - 1)
         s["period_error"] = s["period_ms"] / (1e3 * RAYLEIGH) - 1
@@ -216,7 +233,7 @@ def oscillating_drop(work, n, reuse, periods=1.5):
 
 def rounded_series(res):
     """The time series at 5 significant digits (the JSON stays small)."""
-    for part in ("static", "dt", "smooth", "osc"):
+    for part in ("static", "long", "dt", "smooth", "osc"):
         for r in res.get(part, []):
             for k, v in r.get("series", {}).items():
                 r["series"][k] = [float(f"{x:.5g}") for x in v]
@@ -231,18 +248,29 @@ def plots(res, figdir):
         st = [r for r in res["static"] if "laplace_error" in r]
         n = [r["R_over_dx"] for r in st]
         fig, ax = plt.subplots(1, 2, figsize=(9, 3.6))
-        ax[0].plot(n, [100 * r["laplace_error"] for r in st], "o-")
+        # equal simulated time: R/dx = 8's 200-substep run and the long runs
+        lg = [r for r in st if r["R_over_dx"] == 8][:1] + [r for r in res.get("long", [])
+                                                          if "laplace_error" in r]
+        nl = [r["R_over_dx"] for r in lg]
+        ax[0].plot(n, [100 * r["laplace_error"] for r in st], "o-", label="200 substeps")
+        if len(lg) > 1:
+            ax[0].plot(nl, [100 * r["laplace_error"] for r in lg], "^--", ms=8,
+                       label=f"equal time, {1e3 * lg[0]['simulated_time']:.1f} ms")
         ax[0].axhline(0, color="k", lw=0.5)
-        ax[0].set(xlabel="R/dx", ylabel="Laplace jump error [%]", title="static drop, 200 substeps")
-        ax[1].semilogy(n, [r["u_star_end"] for r in st], "o-", label="end")
-        ax[1].semilogy(n, [r["u_star_max"] for r in st], "s--", label="max over run")
+        ax[0].set(xlabel="R/dx", ylabel="Laplace jump error [%]", title="static drop, c = 0.5")
+        ax[0].legend(fontsize=8)
+        ax[1].semilogy(n, [r["u_star_end"] for r in st], "o-", label="end, 200 substeps")
+        ax[1].semilogy(n, [r["u_star_max"] for r in st], "s--", label="max, 200 substeps")
+        if len(lg) > 1:
+            ax[1].semilogy(nl, [r["u_star_end"] for r in lg], "^:", ms=8, label="end, equal time")
+            ax[1].semilogy(nl, [r["u_star_max"] for r in lg], "v:", ms=8, label="max, equal time")
         ax[1].axhline(1e-3, color="g", lw=0.8, ls=":", label="aim 1e-3")
         ax[1].set(xlabel="R/dx", ylabel="U* = |u|max sqrt(rho D/sigma)", title="spurious currents")
-        ax[1].legend()
+        ax[1].legend(fontsize=7)
         fig.tight_layout()
         fig.savefig(figdir / "st_static_drop.png", dpi=110)
     runs = [(f"c = {r['capillary_cfl']:g}", r) for r in res.get("dt", [])]
-    runs += [("c = 1, smoothing 1", r) for r in res.get("smooth", [])]
+    runs += [("c = 0.5, smoothing 1", r) for r in res.get("smooth", [])]
     if runs:
         fig, ax = plt.subplots(1, 2, figsize=(9, 3.6))
         for label, r in runs:
@@ -274,8 +302,10 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--work", default="/tmp/capillary-st-study", help="scenes and outputs")
     ap.add_argument("--figures", default=str(ROOT / "docs/figures"), help="JSON and PNG folder")
-    ap.add_argument("--only", default="static,dt,smooth,osc", help="comma-separated parts")
+    ap.add_argument("--only", default="static,long,dt,smooth,osc", help="comma-separated parts")
     ap.add_argument("--static-res", type=float, nargs="+", default=[8, 12.8, 16, 24])
+    ap.add_argument("--long-res", type=float, nargs="+", default=[16, 24])
+    ap.add_argument("--dt-c", type=float, nargs="+", default=[0.25, 0.5, 0.7, 1, 2])
     ap.add_argument("--osc-res", type=float, nargs="+", default=[8, 16, 24])
     ap.add_argument("--reuse", action="store_true", help="skip runs whose command already ran")
     args = ap.parse_args()
@@ -285,24 +315,37 @@ def main():
     path = figdir / "surface_tension_study.json"
     res = json.loads(path.read_text()) if path.exists() else {}
     res["constants"] = {"R": R, "rho": RHO, "sigma": SIGMA, "laplace_pa": LAPLACE,
-                        "rayleigh_ms": 1e3 * RAYLEIGH}
+                        "rayleigh_ms": 1e3 * RAYLEIGH, "capillary_cfl_default": C_DEFAULT}
+    git = lambda *a: subprocess.run(["git", "-C", str(ROOT), *a], capture_output=True,
+                                    text=True).stdout.strip()
+    # Uncommitted lib/ or drivers/ files older than the driver may be in it; newer ones are not.
+    changed = [ln[3:] for ln in git("status", "--porcelain", "lib", "drivers").splitlines()]
+    older = [f for f in changed if (ROOT / f).exists()
+             and (ROOT / f).stat().st_mtime < DRIVER.stat().st_mtime]
+    res["build"] = {"commit": git("rev-parse", "HEAD"),
+                    "driver_sha256": hashlib.sha256(DRIVER.read_bytes()).hexdigest()[:16],
+                    "driver_mtime": time.strftime("%Y-%m-%d %H:%M:%S", time.gmtime(DRIVER.stat().st_mtime)),
+                    "uncommitted_changes_older_than_driver": older}
+    short = 200 * C_DEFAULT * dt_cap(R / 8)                   # R/dx = 8's 200 substeps
     if "static" in parts:
-        res["static"] = [static_drop(args.work, n, 200, args.reuse) for n in args.static_res]
+        res["static"] = [static_drop(args.work, n, 200 * C_DEFAULT * dt_cap(R / n), args.reuse)
+                         for n in args.static_res]
+    if "long" in parts:
+        res["long"] = [static_drop(args.work, n, short, args.reuse, name=f"static-{n:g}-long")
+                       for n in args.long_res]
+    long_time = 2000 * C_DEFAULT * dt_cap(R / 8)              # 2000 substeps at c = 0.5
     if "dt" in parts:
-        res["dt"] = []
-        for c in (1, 2, 4):
-            r = static_drop(args.work, 8, 2000, args.reuse, [f"solver.capillary_cfl={c}"],
-                            f"dt-c{c}", frame_steps=20)
-            res["dt"].append(r | {"capillary_cfl": c})
+        res["dt"] = [static_drop(args.work, 8, long_time, args.reuse, name=f"dt-c{c:g}", c=c,
+                                 nframes=100) for c in args.dt_c]
     if "smooth" in parts:
-        res["smooth"] = [static_drop(args.work, 8, 2000, args.reuse,
+        res["smooth"] = [static_drop(args.work, 8, long_time, args.reuse,
                                      ["fluid.curvature.smoothing_iterations=1"], "smooth-1",
-                                     frame_steps=20)]
+                                     nframes=100)]
     if "osc" in parts:
         res["osc"] = [oscillating_drop(args.work, n, args.reuse) for n in args.osc_res]
     path.write_text(json.dumps(rounded_series(res), indent=1))
     plots(res, figdir)
-    for part in ("static", "dt", "smooth", "osc"):
+    for part in ("static", "long", "dt", "smooth", "osc"):
         for r in res.get(part, []):
             print(part, {k: (float(f"{v:.4g}") if isinstance(v, float) else v)
                          for k, v in r.items() if k not in ("series", "crossings_ms", "stderr")})
