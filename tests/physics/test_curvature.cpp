@@ -43,8 +43,10 @@ struct Stats {
 
 // κ against (dimension)/(R + φ) over the cells within one voxel of the surface whose
 // coordinate along `axis` (a cylinder's) is within `axialCells` of 0.
+// With `atSurface` the expectation is the surface's own dimension/R (averaged κ).
 Stats compare(const openvdb::FloatGrid& phi, const openvdb::FloatGrid& kappa, double dx,
-              double R, double dimension, int axis = -1, int axialCells = 0) {
+              double R, double dimension, int axis = -1, int axialCells = 0,
+              bool atSurface = false) {
     Stats s;
     auto k = kappa.getConstAccessor();
     for (auto it = phi.cbeginValueOn(); it; ++it) {
@@ -52,7 +54,7 @@ Stats compare(const openvdb::FloatGrid& phi, const openvdb::FloatGrid& kappa, do
         if (axis >= 0 && std::abs(kappa.transform().indexToWorld(it.getCoord())[axis]) >
                              axialCells * dx)
             continue;
-        const double expected = dimension / (R + *it);
+        const double expected = dimension / (atSurface ? R : R + *it);
         float v = 0;
         EXPECT_TRUE(k.probeValue(it.getCoord(), v)) << "no curvature at " << it.getCoord();
         s.mean += v / expected;
@@ -123,4 +125,20 @@ TEST(Curvature, SmoothingKeepsSphereCurvature) {
     std::printf("sphere R = 8 dx, 1 smoothing pass: mean kappa/(2/(R+phi)) = %.4f, max error %.2f%%\n",
                 s.mean, 100 * s.maxRelErr);
     EXPECT_NEAR(s.mean, 1.0, 0.05);
+}
+
+TEST(Curvature, SurfaceAveragingKeepsSphereCurvature) {
+    // Averaging the interface values κ_Γ within 1 voxel gives every nearby cell the
+    // surface's own 2/R: within 1% on average and 3% everywhere at R = 8 voxels.
+    const double dx = 1e-4, R = 8 * dx;
+    const GridGeometry g = geometryAround(12 * dx, dx);
+    const auto phi = exactSdf(g, R, -1, openvdb::Vec3d(0.3 * dx, 0.1 * dx, 0));
+    CurvatureParams p;
+    p.averagingRadius = 1;
+    const auto kappa = computeCurvature(g, *phi, p);
+    const Stats s = compare(*phi, *kappa, dx, R, 2, -1, 0, /*atSurface=*/true);
+    std::printf("sphere R = 8 dx, averaged over 1 voxel: mean kappa/(2/R) = %.4f, max error %.2f%%\n",
+                s.mean, 100 * s.maxRelErr);
+    EXPECT_NEAR(s.mean, 1.0, 0.01);
+    EXPECT_LT(s.maxRelErr, 0.03);
 }

@@ -55,3 +55,44 @@ void check(double cellsPerRadius, double tolerance) {
 TEST(StaticDrop, LaplacePressureWithinFivePercentAtEightCellsPerRadius) { check(8, 0.05); }
 
 TEST(StaticDrop, LaplacePressureWithinTwoPercentAtSixteenCellsPerRadius) { check(16, 0.02); }
+
+// fluid.curvature.averaging_radius = 1 averages the interface curvature over the surface
+// within a voxel (levelset/curvature.h). Reference: the same drop, R/dx = 8, 400
+// substeps, with and without. Expected (measured, docs/surface-tension.md): the spurious
+// currents fall several-fold and the kinetic energy stops growing, at the price of a
+// Laplace jump biased by the seeded particle surface (+5% here). Asserted: U* over
+// substeps 201-400 at least 3× lower, the late kinetic-energy peak below the early one,
+// and the jump within 8%.
+TEST(StaticDrop, SurfaceAveragingQuietsSpuriousCurrents) {
+    const double R = 0.002, dx = R / 8, expected = 2 * test::kWaterSigma / R;
+    const std::string yaml = test::octantScene(
+        1.5 * R, dx, fmt::format("    - sphere: {{center: [0, 0, 0], radius: {}}}", R));
+    struct Run { double uStar = 0, earlyKe = 0, lateKe = 0, jump = 0; };
+    auto run = [&](int radius) {
+        Simulation sim(test::sceneFrom(
+            yaml, {fmt::format("fluid.curvature.averaging_radius={}", radius)}));
+        Run r;
+        int n = 0;
+        test::runSubsteps(sim, 400, [&](const SubstepStats& s) {
+            if (s.step <= 200) {
+                r.earlyKe = std::max(r.earlyKe, s.kineticEnergy);
+                return;
+            }
+            r.lateKe = std::max(r.lateKe, s.kineticEnergy);
+            r.uStar = std::max(r.uStar, test::spuriousCurrent(s.maxSpeed, 2 * R));
+            r.jump += test::meanPressureWithin(sim, 0.5 * R);
+            ++n;
+        });
+        r.jump /= n;
+        return r;
+    };
+    const Run plain = run(0), averaged = run(1);
+    std::printf("R/dx = 8, substeps 201-400: U* max %.3f plain, %.3f averaged; late/early KE "
+                "peak %.2f plain, %.2f averaged; jump %+.2f%% plain, %+.2f%% averaged\n",
+                plain.uStar, averaged.uStar, plain.lateKe / plain.earlyKe,
+                averaged.lateKe / averaged.earlyKe, 100 * (plain.jump / expected - 1),
+                100 * (averaged.jump / expected - 1));
+    EXPECT_LT(3 * averaged.uStar, plain.uStar);
+    EXPECT_LT(averaged.lateKe, averaged.earlyKe);
+    EXPECT_NEAR(averaged.jump / expected, 1.0, 0.08);
+}

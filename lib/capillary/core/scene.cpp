@@ -409,6 +409,7 @@ Scene Loader::read(const YAML::Node& r) const {
     s.fluid.surfaceTension = number(r["fluid"]["surface_tension"]);
     s.fluid.curvature.smoothingIterations = integer(r["fluid"]["curvature"]["smoothing_iterations"]);
     s.fluid.curvature.limit = number(r["fluid"]["curvature"]["limit"]);
+    s.fluid.curvature.averagingRadius = integer(r["fluid"]["curvature"]["averaging_radius"]);
     for (const YAML::Node& e : r["fluid"]["bodies"]) {
         const auto kv = *e.begin();
         FluidBody b;

@@ -16,8 +16,9 @@
 //   fluid:
 //     density: kg/m^3 = 1000
 //     surface_tension: N/m = 0         (σ; water 0.072; 0 switches surface tension off)
-//     curvature: {smoothing_iterations: = 0 (Gaussian passes over φf before κ),
-//                 limit: 1/dx = 2      (|κ| ≤ limit/dx, see levelset/curvature.h)}
+//     curvature: {smoothing_iterations: = 0 (mean-filter passes over φf before κ),
+//                 limit: 1/dx = 2      (|κ| ≤ limit/dx, see levelset/curvature.h),
+//                 averaging_radius: cells = 0 (κ averaged over the surface within it)}
 //     bodies:                       # a list; each element has exactly one shape key
 //       - box:    {min: [..] m, max: [..] m, velocity: [..] m/s = [0,0,0],
 //                  angular_velocity: [..] rad/s = [0,0,0]}
@@ -92,8 +93,9 @@ struct Scene {
         double density = 1000;
         double surfaceTension = 0;          // N/m; 0 = off
         struct Curvature {
-            int smoothingIterations = 0;    // Gaussian passes over φf before κ
+            int smoothingIterations = 0;    // mean-filter passes over φf before κ
             double limit = 2.0;             // |κ| ≤ limit / dx
+            int averagingRadius = 0;        // voxels, κ averaged over the nearby surface
         } curvature;
         std::vector<FluidBody> bodies;
     } fluid;

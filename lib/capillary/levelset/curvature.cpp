@@ -37,6 +37,55 @@ double meanCurvatureSum(const openvdb::FloatGrid::ConstAccessor& acc, const open
     return num / (g2 * std::sqrt(g2)) / dx;
 }
 
+// κ averaged over the nearby surface: at each cell, the mean of the interface values
+// κ_Γ = (1 − θ) κ_n + θ κ_m on every grid edge (n, m = n + e_a) that φ crosses, for the
+// cells n within `radius` voxels (a cube), weighted by a tent in the distance from the
+// crossing point, 1 − |x_Γ − c|/(radius + 1). Interface values, not cell values: the
+// level sets of a particle SDF next to its zero set are not parallel to it (measured on
+// a seeded drop, R = 8 voxels: cells ½–1 voxel outside read κR/2 = 1.33, just inside
+// 0.83), so averaging cell values biased κ by +10%; the crossings are what the pressure
+// uses (pressure_projection.h).
+openvdb::FloatGrid::Ptr averageAlongSurface(const GridGeometry& g, const openvdb::FloatGrid& phi,
+                                            const openvdb::FloatGrid& kappa, int radius) {
+    using namespace openvdb;
+    FloatGrid::Ptr out = kappa.deepCopy();
+    tree::LeafManager<FloatTree> leaves(out->tree());
+    leaves.foreach([&](FloatTree::LeafNodeType& leaf, size_t) {
+        auto k = kappa.getConstAccessor();
+        auto p = phi.getConstAccessor();
+        for (auto it = leaf.beginValueOn(); it; ++it) {
+            const Coord c = it.getCoord();
+            double sum = 0, wsum = 0;
+            for (int i = -radius; i <= radius; ++i)
+                for (int j = -radius; j <= radius; ++j)
+                    for (int l = -radius; l <= radius; ++l) {
+                        const Coord n = c.offsetBy(i, j, l);
+                        float kn = 0;
+                        // Beyond a domain wall φf is a mirror image only ~2 voxels deep.
+                        if (!g.insideDomain(n) || !k.probeValue(n, kn)) continue;
+                        const double pn = p.getValue(n);
+                        for (int a = 0; a < 3; ++a) {
+                            Coord m = n;
+                            m[a] += 1;
+                            float km = 0;
+                            const double pm = p.getValue(m);
+                            if ((pn < 0) == (pm < 0) || !g.insideDomain(m) || !k.probeValue(m, km))
+                                continue;
+                            const double theta = pn / (pn - pm);
+                            Vec3d d(i, j, l);
+                            d[a] += theta;
+                            const double w = 1 - d.length() / (radius + 1);
+                            if (w <= 0) continue;
+                            sum += w * ((1 - theta) * kn + theta * km);
+                            wsum += w;
+                        }
+                    }
+            if (wsum > 0) it.setValue(float(sum / wsum));
+        }
+    });
+    return out;
+}
+
 }  // namespace
 
 openvdb::FloatGrid::Ptr computeCurvature(const GridGeometry& g, const openvdb::FloatGrid& phi,
@@ -72,6 +121,7 @@ openvdb::FloatGrid::Ptr computeCurvature(const GridGeometry& g, const openvdb::F
             it.setValue(std::clamp(k, -kMax, kMax));
         }
     });
+    if (params.averagingRadius > 0) kappa = averageAlongSurface(g, *source, *kappa, params.averagingRadius);
     return kappa;
 }
 

@@ -10,10 +10,20 @@
 // that σκ is the pressure excess of the liquid side.
 //
 // Before the differences φf may be smoothed by `smoothingIterations` passes of OpenVDB's
-// LevelSetFilter::gaussian (width 1 voxel, renormalised after each pass): the particle
-// SDF is bumpy at the particle spacing and second differences amplify the bumps. Each
-// pass also moves the surface inward by about dx²/R (mean-curvature flow), so curvature
-// read from a smoothed SDF is biased high by ~(dx/R)² per pass.
+// tools::Filter::mean (3³ box, not renormalised: κ = ∇·(∇φ/|∇φ|) does not need |∇φ| = 1):
+// the particle SDF is bumpy at the particle spacing and second differences amplify the
+// bumps. Each pass moves a convex surface inward by ~dx²/(3R), biasing κ up by ~1% per
+// pass at R = 8 voxels. Measured on a running drop it destabilises the flow (the volume
+// grew 80% in 540 substeps with one pass), so the default is 0; LevelSetFilter::gaussian,
+// which renormalises, was worse (17% error on an exact sphere).
+//
+// Then, with `averagingRadius` r > 0, κ is averaged over the nearby surface: every cell
+// takes the tent-weighted mean of the interface values κ_Γ (the pressure's interpolation,
+// pressure_projection.h) on the grid edges φf crosses within r voxels. On an exact sphere
+// this gives 2/R within 0.34% (R = 8 voxels); on a particle drop it cuts the scatter of κ
+// from ~50% to ~13% (r = 1) and the spurious currents ~4×, but freezes the seeded
+// particle surface, whose mean curvature is off by ~5% (docs/surface-tension.md), so
+// the default is off.
 //
 // |κ| is clamped to limit/dx. A voxel grid cannot represent a surface more curved than a
 // sphere about one voxel in radius (κ = 2/dx, the default limit); larger values come from
@@ -31,9 +41,11 @@ namespace capillary {
 struct CurvatureParams {
     int smoothingIterations = 0;
     double limit = 2.0;  // |κ| ≤ limit / dx
+    int averagingRadius = 0;  // voxels; 0 = off
 };
 
 // κ (1/m) on the cells within 2 voxels of the surface (active there, background 0).
+// Steps: smoothing of φf, central differences, clamp, surface averaging.
 openvdb::FloatGrid::Ptr computeCurvature(const GridGeometry& g, const openvdb::FloatGrid& phi,
                                          const CurvatureParams& params);
 

@@ -117,6 +117,7 @@ void Simulation::computeCurvature() {
     CurvatureParams p;
     p.smoothingIterations = scene_.fluid.curvature.smoothingIterations;
     p.limit = scene_.fluid.curvature.limit;
+    p.averagingRadius = scene_.fluid.curvature.averagingRadius;
     kappa_ = capillary::computeCurvature(geometry_, *phi_, p);
 }
 

@@ -10,9 +10,11 @@
 //   dt_cap = c √(ρ dx³ / (2πσ))        c = solver.capillary_cfl, default 0.5
 // Brackbill's bound is c = 1 with the mean density of the two fluids; a free surface has
 // no air mass, the mean is ρ/2, and the bound becomes c = 1/√2. Measured (static drop,
-// R = 8 voxels, 2000 substeps; docs/surface-tension.md): c = 1 lets the kinetic energy
-// grow ×7.8 and the volume wander by 14%, c = 0.7 by 7%, c = 0.5 stays at its early level
-// with the volume within 3%.
+// R = 8 voxels, the same 186 ms at each c; docs/surface-tension.md): the volume wanders
+// by up to 14.8% at c = 1, 7.5% at 0.7, 5.6% at 0.5 and 2.6% at 0.25, the late kinetic
+// energy peak is 4.5×, 8.2×, 5.5× and 1.2× the early one. 0.5 is the default: half the
+// substeps of 0.25, the Laplace pressure within 2%, and the spurious currents' noise
+// (not a growing instability) is what remains.
 // Frame: dt ≤ time to the next frame; when that is less than two steps the remainder is
 // halved, so the frame does not end on a sliver of a step.
 // max_substeps: dt ≥ frameLength / maxSubsteps; when this floor wins the CFL condition
