@@ -96,3 +96,49 @@ TEST(StaticDrop, SurfaceAveragingQuietsSpuriousCurrents) {
     EXPECT_LT(averaged.lateKe, averaged.earlyKe);
     EXPECT_NEAR(averaged.jump / expected, 1.0, 0.08);
 }
+
+// The same drop whole, in the middle of the domain (no symmetry planes): R/dx = 8.
+// Measured: the jump over substeps 101-200 reads +7.7% here against +1.3% in the octant
+// (and ~+15% against +0.6% at R/dx = 16 in driver runs, docs/surface-tension.md) — the
+// octant's mirrored walls do not represent a free drop, for reasons not yet found.
+// Asserted at the measured level (within 12%) so a regression fails; issue 7's 5% is
+// met only in the octant.
+TEST(StaticDrop, WholeDropLaplacePressureAtEightCellsPerRadius) {
+    const double R = 0.002, dx = R / 8, expected = 2 * test::kWaterSigma / R;
+    const std::string yaml = fmt::format(R"(
+domain: {{min: [{0}, {0}, {0}], max: [{1}, {1}, {1}], dx: {2}}}
+time: {{end: 1.0, fps: 1000}}
+gravity: [0, 0, 0]
+fluid:
+  surface_tension: {3}
+  bodies:
+    - sphere: {{center: [0, 0, 0], radius: {4}}}
+)",
+                                         -1.5 * R, 1.5 * R, dx, test::kWaterSigma, R);
+    Simulation sim(test::sceneFrom(yaml));
+    double jump = 0;
+    int n = 0;
+    test::runSubsteps(sim, 200, [&](const SubstepStats& s) {
+        if (s.step <= 100) return;
+        // Pressure within R/2 of the fluid cells' centroid (the drop may drift).
+        openvdb::Vec3d c(0.0);
+        int m = 0;
+        for (auto it = sim.pressure().cbeginValueOn(); it; ++it, ++m)
+            c += sim.geometry().cellCenter(it.getCoord());
+        c /= std::max(1, m);
+        double sum = 0;
+        int k = 0;
+        for (auto it = sim.pressure().cbeginValueOn(); it; ++it)
+            if ((sim.geometry().cellCenter(it.getCoord()) - c).length() < 0.5 * R) {
+                sum += *it;
+                ++k;
+            }
+        jump += sum / std::max(1, k);
+        ++n;
+    });
+    jump /= n;
+    std::printf("whole drop R/dx = 8: jump %.2f Pa vs 2 sigma/R = %.2f Pa (%+.2f%%); U* = %.3g\n",
+                jump, expected, 100 * (jump / expected - 1),
+                test::spuriousCurrent(sim.maxParticleSpeed(), 2 * R));
+    EXPECT_NEAR(jump / expected, 1.0, 0.12);
+}
