@@ -42,7 +42,8 @@ def main():
         if cap.returncode not in (0, 3):
             print(f"FAIL: run_capillary.py exited {cap.returncode}", file=sys.stderr)
             return 1
-    report = pathlib.Path(args.work) / "report-smoke"
+    # one report directory per case: the smoke tests of two cases may run at once
+    report = pathlib.Path(args.work) / f"report-smoke-{args.case}"
     cmp = subprocess.run([PY, str(ROOT / "scripts/foam/compare.py"), args.case, "--work", args.work,
                           "--report", str(report)], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     print(cmp.stdout.strip())
