@@ -16,20 +16,24 @@ namespace capillary::test {
 
 constexpr double kWaterSigma = 0.072, kWaterRho = 1000;
 
-// Zero gravity, water, surface tension on; `bodies` is the YAML list of fluid bodies.
-inline std::string octantScene(double extent, double dx, const std::string& bodies,
-                               const std::string& extra = "") {
+// Zero gravity, water, surface tension on, domain [lo, hi]³; `bodies` is the YAML list
+// of fluid bodies.
+inline std::string dropScene(double lo, double hi, double dx, const std::string& bodies) {
     return fmt::format(R"(
-domain: {{min: [0, 0, 0], max: [{0}, {0}, {0}], dx: {1}}}
+domain: {{min: [{0}, {0}, {0}], max: [{1}, {1}, {1}], dx: {2}}}
 time: {{end: 1.0, fps: 1000}}
 gravity: [0, 0, 0]
 fluid:
-  surface_tension: {2}
+  surface_tension: {3}
   bodies:
-{3}
 {4}
 )",
-                       extent, dx, kWaterSigma, bodies, extra);
+                       lo, hi, dx, kWaterSigma, bodies);
+}
+
+// The octant [0, extent]³ (its lower corner on the drop's centre).
+inline std::string octantScene(double extent, double dx, const std::string& bodies) {
+    return dropScene(0, extent, dx, bodies);
 }
 
 // n substeps at the scene's dt control (frames never shorten them).
@@ -41,16 +45,26 @@ inline void runSubsteps(Simulation& sim, int n,
     }
 }
 
-// Mean pressure (Pa) over the fluid cells whose centres lie within `radius` of the origin.
-inline double meanPressureWithin(const Simulation& sim, double radius) {
+// Mean pressure (Pa) over the fluid cells whose centres lie within `radius` of `centre`.
+inline double meanPressureWithin(const Simulation& sim, double radius,
+                                 const openvdb::Vec3d& centre = openvdb::Vec3d(0.0)) {
     double sum = 0;
     int n = 0;
     for (auto it = sim.pressure().cbeginValueOn(); it; ++it)
-        if (sim.geometry().cellCenter(it.getCoord()).length() < radius) {
+        if ((sim.geometry().cellCenter(it.getCoord()) - centre).length() < radius) {
             sum += *it;
             ++n;
         }
     return n ? sum / n : std::nan("");
+}
+
+// Centroid of the fluid cells (those holding a pressure).
+inline openvdb::Vec3d fluidCellCentroid(const Simulation& sim) {
+    openvdb::Vec3d c(0.0);
+    int n = 0;
+    for (auto it = sim.pressure().cbeginValueOn(); it; ++it, ++n)
+        c += sim.geometry().cellCenter(it.getCoord());
+    return n ? c / double(n) : c;
 }
 
 // Distance from the origin to the φf = 0 crossing along `axis`, on the column of cells

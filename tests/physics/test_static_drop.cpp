@@ -105,35 +105,14 @@ TEST(StaticDrop, SurfaceAveragingQuietsSpuriousCurrents) {
 // met only in the octant.
 TEST(StaticDrop, WholeDropLaplacePressureAtEightCellsPerRadius) {
     const double R = 0.002, dx = R / 8, expected = 2 * test::kWaterSigma / R;
-    const std::string yaml = fmt::format(R"(
-domain: {{min: [{0}, {0}, {0}], max: [{1}, {1}, {1}], dx: {2}}}
-time: {{end: 1.0, fps: 1000}}
-gravity: [0, 0, 0]
-fluid:
-  surface_tension: {3}
-  bodies:
-    - sphere: {{center: [0, 0, 0], radius: {4}}}
-)",
-                                         -1.5 * R, 1.5 * R, dx, test::kWaterSigma, R);
-    Simulation sim(test::sceneFrom(yaml));
+    Simulation sim(test::sceneFrom(test::dropScene(
+        -1.5 * R, 1.5 * R, dx, fmt::format("    - sphere: {{center: [0, 0, 0], radius: {}}}", R))));
     double jump = 0;
     int n = 0;
     test::runSubsteps(sim, 200, [&](const SubstepStats& s) {
         if (s.step <= 100) return;
-        // Pressure within R/2 of the fluid cells' centroid (the drop may drift).
-        openvdb::Vec3d c(0.0);
-        int m = 0;
-        for (auto it = sim.pressure().cbeginValueOn(); it; ++it, ++m)
-            c += sim.geometry().cellCenter(it.getCoord());
-        c /= std::max(1, m);
-        double sum = 0;
-        int k = 0;
-        for (auto it = sim.pressure().cbeginValueOn(); it; ++it)
-            if ((sim.geometry().cellCenter(it.getCoord()) - c).length() < 0.5 * R) {
-                sum += *it;
-                ++k;
-            }
-        jump += sum / std::max(1, k);
+        // Around the fluid cells' centroid: the drop may drift.
+        jump += test::meanPressureWithin(sim, 0.5 * R, test::fluidCellCentroid(sim));
         ++n;
     });
     jump /= n;

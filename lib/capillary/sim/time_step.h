@@ -55,12 +55,13 @@ inline double capillaryTimeStep(double density, double surfaceTension, double dx
     return c * std::sqrt(density * dx * dx * dx / (2 * M_PI * surfaceTension));
 }
 
-// What limits a substep, from the scene and the current state.
+// What limits a substep: the state (maxSpeed) and the scene (Simulation::nextTimeStep
+// fills every field; the scene's defaults live in scene_schema.cpp only).
 struct StepLimits {
-    double maxSpeed = 0, gravity = 0, dx = 0, cfl = 1;
-    double density = 1000, surfaceTension = 0, capillaryCfl = 0.5;
-    double frameLength = 1.0 / 24;
-    int maxSubsteps = 1000;
+    double maxSpeed = 0, gravity = 0, dx = 0, cfl = 0;
+    double density = 0, surfaceTension = 0, capillaryCfl = 0;
+    double frameLength = 0;
+    int maxSubsteps = 1;
 };
 
 inline TimeStep chooseTimeStep(const StepLimits& l, double timeToFrame) {

@@ -32,25 +32,35 @@ struct PetscObjects {
     }
 };
 
-// p_Γ = σκ_Γ, the pressure at the free surface between fluid cell f and air cell a (see
-// the header). One per thread: it holds an accessor.
-class InterfacePressure {
+// A fluid–air face of the ghost-fluid free surface: θ (clamped, ghostFraction) and the
+// interface pressure p_Γ = σκ_Γ there (see the header). One per thread: it holds accessors.
+class FreeSurface {
 public:
-    explicit InterfacePressure(const PressureInputs& in)
-        : sigma_(in.curvature ? in.surfaceTension : 0.0) {
+    struct Face { double theta, pressure; };
+
+    explicit FreeSurface(const PressureInputs& in)
+        : phi_(in.phi->getConstAccessor()), sigma_(in.curvature ? in.surfaceTension : 0.0) {
         if (sigma_ > 0) kappa_.emplace(in.curvature->getConstAccessor());
     }
-    double at(const openvdb::Coord& f, const openvdb::Coord& a, double phiF, double phiA) const {
+    // The face between fluid cell f and its air neighbour a.
+    Face face(const openvdb::Coord& f, const openvdb::Coord& a) const {
+        const double phiF = phi_.getValue(f), phiA = std::max(0.f, phi_.getValue(a));
+        return {ghostFraction(phiF, phiA), interfacePressure(f, a, phiF, phiA)};
+    }
+
+private:
+    double interfacePressure(const openvdb::Coord& f, const openvdb::Coord& a, double phiF,
+                             double phiA) const {
         if (sigma_ <= 0) return 0.0;
         float kf = 0, ka = 0;
         const bool hasF = kappa_->probeValue(f, kf), hasA = kappa_->probeValue(a, ka);
         if (!hasF) kf = ka;
         if (!hasA) ka = kf;
-        const double theta = std::clamp(phiF / (phiF - phiA), 0.0, 1.0);
+        const double theta = std::clamp(phiF / (phiF - phiA), 0.0, 1.0);  // unclamped below
         return sigma_ * ((1 - theta) * kf + theta * ka);
     }
 
-private:
+    openvdb::FloatGrid::ConstAccessor phi_;
     double sigma_;
     std::optional<openvdb::FloatGrid::ConstAccessor> kappa_;
 };
@@ -68,15 +78,13 @@ struct Row {
 Row assembleRow(const PressureInputs& in, const FluidCellIndex::Reader& rows,
                 const std::array<openvdb::FloatGrid::ConstAccessor, 3>& w,
                 const std::array<openvdb::FloatGrid::ConstAccessor, 3>& u,
-                const openvdb::FloatGrid::ConstAccessor& phi,
                 const openvdb::FloatGrid::ConstAccessor* targetDiv,
-                const InterfacePressure& pGamma, const openvdb::Coord& c, int64_t row) {
+                const FreeSurface& surface, const openvdb::Coord& c, int64_t row) {
     const GridGeometry& g = *in.geometry;
     const double scale = in.density * g.dx() / in.dt;
     Row r;
     r.row = row;
     double diag = 0, flux = 0;
-    const double phiC = phi.getValue(c);
     for (int a = 0; a < 3; ++a)
         for (int side = 0; side < 2; ++side) {
             openvdb::Coord face = c, nb = c;
@@ -93,10 +101,9 @@ Row assembleRow(const PressureInputs& in, const FluidCellIndex::Reader& rows,
                 r.cols[r.n] = j;
                 r.vals[r.n++] = -wf;
             } else {
-                const double phiNb = std::max(0.0, double(phi.getValue(nb)));
-                const double theta = ghostFraction(phiC, phiNb);
-                diag += wf / theta;
-                r.rhs += wf / theta * pGamma.at(c, nb, phiC, phiNb);
+                const FreeSurface::Face f = surface.face(c, nb);
+                diag += wf / f.theta;
+                r.rhs += wf / f.theta * f.pressure;
                 r.touchesAir = true;
             }
         }
@@ -138,16 +145,15 @@ PressureResult projectPressure(const PressureInputs& in, MacVelocity& u) {
         std::array<openvdb::FloatGrid::ConstAccessor, 3> uAcc{
             u.comp[0]->getConstAccessor(), u.comp[1]->getConstAccessor(),
             u.comp[2]->getConstAccessor()};
-        auto phi = in.phi->getConstAccessor();
         std::optional<openvdb::FloatGrid::ConstAccessor> target;
         if (in.targetDivergence) target.emplace(in.targetDivergence->getConstAccessor());
-        const InterfacePressure pGamma(in);
+        const FreeSurface surface(in);
         for (auto leaf = range.begin(); leaf; ++leaf)
             for (auto it = leaf->cbeginValueOn(); it; ++it) {
                 const int row = it.getValue();
                 if (row < rStart || row >= rEnd) continue;
-                local[size_t(row - rStart)] = assembleRow(in, rows, w, uAcc, phi, target ? &*target : nullptr,
-                                                            pGamma, it.getCoord(), row);
+                local[size_t(row - rStart)] = assembleRow(in, rows, w, uAcc, target ? &*target : nullptr,
+                                                            surface, it.getCoord(), row);
             }
     });
 
@@ -209,8 +215,7 @@ PressureResult projectPressure(const PressureInputs& in, MacVelocity& u) {
         ul.foreach([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
             FluidCellIndex::Reader rows = cells.reader();
             auto w = (*in.faceWeights)[a]->getConstAccessor();
-            auto phi = in.phi->getConstAccessor();
-            const InterfacePressure pGamma(in);
+            const FreeSurface surface(in);
             for (auto it = leaf.beginValueOn(); it; ++it) {
                 const openvdb::Coord hi = it.getCoord();
                 if (w.getValue(hi) <= 0) continue;
@@ -221,11 +226,11 @@ PressureResult projectPressure(const PressureInputs& in, MacVelocity& u) {
                 double grad;
                 if (rl >= 0 && rh >= 0) grad = p[rh] - p[rl];
                 else if (rl >= 0) {
-                    const double pf = phi.getValue(lo), pa = std::max(0.f, phi.getValue(hi));
-                    grad = (pGamma.at(lo, hi, pf, pa) - p[rl]) / ghostFraction(pf, pa);
+                    const FreeSurface::Face f = surface.face(lo, hi);
+                    grad = (f.pressure - p[rl]) / f.theta;
                 } else {
-                    const double pf = phi.getValue(hi), pa = std::max(0.f, phi.getValue(lo));
-                    grad = (p[rh] - pGamma.at(hi, lo, pf, pa)) / ghostFraction(pf, pa);
+                    const FreeSurface::Face f = surface.face(hi, lo);
+                    grad = (p[rh] - f.pressure) / f.theta;
                 }
                 it.setValue(float(it.getValue() - k * grad));
             }
