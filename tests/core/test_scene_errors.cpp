@@ -36,8 +36,14 @@ TEST(SceneErrors, UnknownKeys) {
          "test.yaml:2:", "unknown key 'gravty' (did you mean 'gravity'?)"},
         {kDomain + "cfl: 1\n", "test.yaml:2:", "unknown key 'cfl' ('cfl' is a key of 'solver')"},
         {kDomain + "viscosity: 1\n", "test.yaml:2:",
-         "unknown key 'viscosity'; expected one of: domain, time, gravity, fluid, colliders, "
+         "unknown key 'viscosity' ('viscosity' is a key of 'fluid')"},
+        {kDomain + "colour: red\n", "test.yaml:2:",
+         "unknown key 'colour'; expected one of: domain, time, gravity, fluid, colliders, "
          "solver, output"},
+        {kDomain + "colliders:\n  - box: {min: [0, 0, 0], max: [1, 1, 1], roughness: {multiplier: 10}}\n",
+         "test.yaml:3:", "unknown key 'colliders[0].box.roughness.multiplier'"},
+        {"domain: {min: [0, 0, 0], max: [1, 1, 1], dx: 0.1, walls: sticky}\n", "test.yaml:1:",
+         "domain.walls"},
         {kDomain + kBodies + "    - sphere: {center: [0.5, 0.5, 0.5], radius: 0.1, colour: red}\n",
          "test.yaml:4:", "unknown key 'fluid.bodies[0].sphere.colour'"},
         {kDomain + kBodies +

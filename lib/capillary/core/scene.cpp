@@ -402,11 +402,13 @@ Scene Loader::read(const YAML::Node& r) const {
     s.domain.min = vec3(r["domain"]["min"]);
     s.domain.max = vec3(r["domain"]["max"]);
     s.domain.dx = number(r["domain"]["dx"]);
+    s.domain.walls = r["domain"]["walls"].Scalar() == "free_slip" ? WallSlip::Free : WallSlip::NoSlip;
     s.time.end = number(r["time"]["end"]);
     s.time.fps = number(r["time"]["fps"]);
     s.gravity = vec3(r["gravity"]);
     s.fluid.density = number(r["fluid"]["density"]);
     s.fluid.surfaceTension = number(r["fluid"]["surface_tension"]);
+    s.fluid.viscosity = number(r["fluid"]["viscosity"]);
     s.fluid.curvature.smoothingIterations = integer(r["fluid"]["curvature"]["smoothing_iterations"]);
     s.fluid.curvature.limit = number(r["fluid"]["curvature"]["limit"]);
     s.fluid.curvature.averagingRadius = integer(r["fluid"]["curvature"]["averaging_radius"]);
@@ -420,9 +422,12 @@ Scene Loader::read(const YAML::Node& r) const {
     }
     for (const YAML::Node& e : r["colliders"]) {
         const auto kv = *e.begin();
-        s.colliders.push_back(
-            {fmt::format("colliders[{}].{}", s.colliders.size(), kv.first.Scalar()),
-             shape(kv.first.Scalar(), kv.second)});
+        Collider c;
+        c.name = fmt::format("colliders[{}].{}", s.colliders.size(), kv.first.Scalar());
+        c.shape = shape(kv.first.Scalar(), kv.second);
+        c.roughness.viscosityMultiplier = number(kv.second["roughness"]["viscosity_multiplier"]);
+        c.roughness.bandVoxels = number(kv.second["roughness"]["band_voxels"]);
+        s.colliders.push_back(c);
     }
     const YAML::Node v = r["solver"];
     s.solver.transfer = v["transfer"].Scalar() == "flip" ? Transfer::Flip : Transfer::Apic;
@@ -436,6 +441,7 @@ Scene Loader::read(const YAML::Node& r) const {
     s.solver.particleRadius = number(v["particle_radius"]);
     s.solver.particleSearchRadius = number(v["particle_search_radius"]);
     s.solver.pressureRtol = number(v["pressure_rtol"]);
+    s.solver.viscosityRtol = number(v["viscosity_rtol"]);
     s.solver.densityCorrection = number(v["density_correction"]);
     s.output.dir = r["output"]["dir"].Scalar();
     s.output.every = integer(r["output"]["every"]);

@@ -10,12 +10,15 @@
 //
 // YAML layout (every key optional unless marked required):
 //
-//   domain:   {min: [x,y,z] m (required), max: [x,y,z] m (required), dx: m (required)}
+//   domain:   {min: [x,y,z] m (required), max: [x,y,z] m (required), dx: m (required),
+//              walls: no_slip | free_slip = no_slip (viscous condition; free_slip walls
+//              are symmetry planes)}
 //   time:     {end: s = 1.0, fps: 1/s = 24}
 //   gravity:  [gx,gy,gz] m/s^2 = [0,-9.81,0]
 //   fluid:
 //     density: kg/m^3 = 1000
 //     surface_tension: N/m = 0         (σ; water 0.072; 0 switches surface tension off)
+//     viscosity: Pa s = 0              (μ; water 1.0e-3; 0 switches the viscosity stage off)
 //     curvature: {smoothing_iterations: = 0 (mean-filter passes over φf before κ),
 //                 limit: 1/dx = 2      (|κ| ≤ limit/dx, see levelset/curvature.h),
 //                 averaging_radius: cells = 0 (κ averaged over the surface within it)}
@@ -28,6 +31,8 @@
 //     - box:        {min: [..] m, max: [..] m}
 //     - sphere:     {center: [..] m, radius: m}
 //     - half_space: {point: [..] m, normal: [..] (normalised on load)}
+//       each shape may add roughness: {viscosity_multiplier: = 1, band_voxels: cells = 1}
+//       (μ × multiplier within the band of the surface: the talk's 10× in one voxel)
 //   solver:
 //     transfer: apic | flip = apic
 //     flip_ratio: [0,1] = 0.95        (FLIP/PIC blend; only with transfer: flip)
@@ -45,6 +50,7 @@
 //                                      cross the surface and jitter at 2-4 cm/s)
 //     particle_search_radius: voxels = 2.0   (R >= particle_radius)
 //     pressure_rtol: = 1e-8           (default KSP rtol; -pressure_ksp_rtol overrides)
+//     viscosity_rtol: = 1e-6          (default KSP rtol; -viscosity_ksp_rtol overrides)
 //     density_correction: [0,1] = 0.1 (particle-density drift removed per substep)
 //   output: {dir: path = "out", every: frames = 1}
 #pragma once
@@ -78,20 +84,26 @@ struct FluidBody {
 struct Collider {
     std::string name;                  // "colliders[i].<shape>" for messages
     Shape shape;
+    // μ × viscosityMultiplier within bandVoxels·dx of the surface (and inside it).
+    struct Roughness { double viscosityMultiplier = 1; double bandVoxels = 1; } roughness;
 };
 
 enum class Transfer { Apic, Flip };
+
+// The viscous condition on the domain walls (no fluid crosses them either way).
+enum class WallSlip { NoSlip, Free };
 
 struct Scene {
     std::string sourceFile;            // the YAML file it came from ("<built-in>" for the default)
     std::string resolvedYaml;          // the full scene with every default filled in
 
-    struct Domain { Vec3d min{}, max{}; double dx = 0; } domain;
+    struct Domain { Vec3d min{}, max{}; double dx = 0; WallSlip walls = WallSlip::NoSlip; } domain;
     struct Time { double end = 1.0; double fps = 24; } time;
     Vec3d gravity{0, -9.81, 0};
     struct Fluid {
         double density = 1000;
         double surfaceTension = 0;          // N/m; 0 = off
+        double viscosity = 0;               // Pa·s; 0 = off
         struct Curvature {
             int smoothingIterations = 0;    // mean-filter passes over φf before κ
             double limit = 2.0;             // |κ| ≤ limit / dx
@@ -112,6 +124,7 @@ struct Scene {
         double particleRadius = 1.0;        // voxels (r / dx)
         double particleSearchRadius = 2.0;  // voxels (R / dx)
         double pressureRtol = 1e-8;
+        double viscosityRtol = 1e-6;
         double densityCorrection = 0.1;     // per substep, see particles/particle_density.h
     } solver;
     struct Output { std::string dir = "out"; int every = 1; } output;

@@ -38,11 +38,26 @@ std::vector<Key> declare() {
               "initial angular velocity about the body's centre"),
         };
     };
+    // The skin roughness of a collider, the same for every collider shape (the talk §2).
+    auto roughness = [&](const std::string& shape) {
+        return std::vector<Key>{
+            k(shape + ".roughness", T::Map, "", opt, "", kAny,
+              "viscosity raised near this collider to mimic a rough surface (the talk, Fig. 2c)"),
+            k(shape + ".roughness.viscosity_multiplier", T::Number, "", opt, "1", kPositive,
+              "fluid.viscosity is multiplied by this within band_voxels of the surface "
+              "(the talk: 10)"),
+            k(shape + ".roughness.band_voxels", T::Number, "cells", opt, "1", kNonNegative,
+              "width of the band outside the collider surface, in voxels (inside counts too)"),
+        };
+    };
     std::vector<Key> v = {
         k("domain", T::Map, "", req, "", kAny, "the simulation box, a grid of cubic cells"),
         k("domain.min", T::Vec3, "m", req, "", kAny, "lower corner of the domain"),
         k("domain.max", T::Vec3, "m", req, "", kAny, "upper corner; > domain.min on each axis"),
         k("domain.dx", T::Number, "m", req, "", kPositive, "cell size"),
+        k("domain.walls", T::Enum, "", opt, "no_slip", kAny,
+          "viscous condition on the domain walls: no_slip (a tank) or free_slip (symmetry "
+          "planes, e.g. an octant of a drop); walls never let fluid through"),
         k("time", T::Map, "", opt, "", kAny, "simulated time span and output frame rate"),
         k("time.end", T::Number, "s", opt, "1.0", kNonNegative, "simulated time of the last frame"),
         k("time.fps", T::Number, "1/s", opt, "24", kPositive, "output frames per simulated second"),
@@ -51,6 +66,8 @@ std::vector<Key> declare() {
         k("fluid.density", T::Number, "kg/m^3", opt, "1000", kPositive, "liquid density"),
         k("fluid.surface_tension", T::Number, "N/m", opt, "0", kNonNegative,
           "surface tension coefficient sigma (water 0.072); 0 switches surface tension off"),
+        k("fluid.viscosity", T::Number, "Pa s", opt, "0", kNonNegative,
+          "dynamic viscosity mu (water 1.0e-3); 0 switches the viscosity stage off"),
         k("fluid.curvature", T::Map, "", opt, "", kAny,
           "how the curvature of the fluid SDF is computed (used when surface_tension > 0)"),
         k("fluid.curvature.smoothing_iterations", T::Integer, "", opt, "0", kNonNegative,
@@ -80,14 +97,23 @@ std::vector<Key> declare() {
         k("colliders[].box", T::Map, "", opt, "", kAny, "a solid axis-aligned box"),
         k("colliders[].box.min", T::Vec3, "m", req, "", kAny, "lower corner"),
         k("colliders[].box.max", T::Vec3, "m", req, "", kAny, "upper corner; > min on each axis"),
+    });
+    add(roughness("colliders[].box"));
+    add({
         k("colliders[].sphere", T::Map, "", opt, "", kAny, "a solid ball"),
         k("colliders[].sphere.center", T::Vec3, "m", req, "", kAny, "centre"),
         k("colliders[].sphere.radius", T::Number, "m", req, "", kPositive, "radius"),
+    });
+    add(roughness("colliders[].sphere"));
+    add({
         k("colliders[].half_space", T::Map, "", opt, "", kAny,
           "solid on the side the normal points away from"),
         k("colliders[].half_space.point", T::Vec3, "m", req, "", kAny, "a point on the plane"),
         k("colliders[].half_space.normal", T::Vec3, "", req, "", kAny,
           "plane normal pointing into the air, non-zero (normalised on load)"),
+    });
+    add(roughness("colliders[].half_space"));
+    add({
         k("solver", T::Map, "", opt, "", kAny, "numerical parameters"),
         k("solver.transfer", T::Enum, "", opt, "apic", kAny, "particle/grid velocity transfer"),
         k("solver.flip_ratio", T::Number, "", opt, "0.95", Range{0, 1},
@@ -114,12 +140,16 @@ std::vector<Key> declare() {
           "solve's target divergence (0 = off)"),
         k("solver.pressure_rtol", T::Number, "", opt, "1e-8", Range{0, 1, true, true},
           "pressure KSP relative tolerance (-pressure_ksp_rtol overrides)"),
+        k("solver.viscosity_rtol", T::Number, "", opt, "1e-6", Range{0, 1, true, true},
+          "viscosity KSP relative tolerance (-viscosity_ksp_rtol overrides)"),
         k("output", T::Map, "", opt, "", kAny, "what is written where"),
         k("output.dir", T::String, "", opt, "out", kAny, "output directory (--out overrides)"),
         k("output.every", T::Integer, "frames", opt, "1", kAtLeastOne, "write every n-th frame"),
     });
-    for (Key& key : v)
-        if (key.path == "solver.transfer") key.choices = {"apic", "flip"};  // the one enum
+    for (Key& key : v) {
+        if (key.path == "solver.transfer") key.choices = {"apic", "flip"};
+        if (key.path == "domain.walls") key.choices = {"no_slip", "free_slip"};
+    }
     return v;
 }
 

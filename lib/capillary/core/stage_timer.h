@@ -12,11 +12,11 @@ namespace capillary {
 
 // The stages of DESIGN.md in substep order (the ones built so far).
 enum class Stage { ColliderUpdate, AdvectParticles, FluidSdf, Curvature, ParticlesToGrid,
-                   Pressure, ExtrapolateVelocity, GridToParticles, Count };
+                   Viscosity, Pressure, ExtrapolateVelocity, GridToParticles, Count };
 
 inline const char* stageName(Stage s) {
     static const char* names[] = {"collider_update", "advect_particles", "fluid_sdf",
-                                  "curvature", "particles_to_grid", "pressure", "extrapolate_velocity",
+                                  "curvature", "particles_to_grid", "viscosity", "pressure", "extrapolate_velocity",
                                   "grid_to_particles"};
     return names[int(s)];
 }

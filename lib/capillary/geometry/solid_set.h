@@ -39,6 +39,20 @@ public:
         return best ? signedDistanceGradient(best->shape, x, h) : openvdb::Vec3d(0, 1, 0);
     }
     openvdb::Vec3d velocity(const openvdb::Vec3d& /*x*/) const { return openvdb::Vec3d(0.0); }
+    // The viscosity multiplier of skin roughness at x: that of the nearest collider
+    // whose band (roughness.band_voxels · dx outside its surface, and all of its inside)
+    // holds x; 1 where no band does.
+    double roughnessMultiplier(const openvdb::Vec3d& x, double dx) const {
+        double m = 1, nearest = std::numeric_limits<double>::max();
+        for (const Collider& c : colliders_) {
+            const double d = signedDistance(c.shape, x);
+            if (d <= c.roughness.bandVoxels * dx && d < nearest) {
+                nearest = d;
+                m = c.roughness.viscosityMultiplier;
+            }
+        }
+        return m;
+    }
 
 private:
     std::vector<Collider> colliders_;

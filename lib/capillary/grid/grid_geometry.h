@@ -16,6 +16,7 @@
 
 #include <openvdb/openvdb.h>
 
+#include <algorithm>
 #include <array>
 
 namespace capillary {
@@ -61,6 +62,14 @@ public:
             if (c[a] < 0 || c[a] >= hi) return true;
         }
         return c[axis] == 0 || c[axis] == cells_[axis];
+    }
+    // Distance from world point x to the nearest domain wall (< 0 outside the domain),
+    // or to the nearer of the two walls across `axis` only.
+    double wallDistance(const openvdb::Vec3d& x, int axis) const {
+        return std::min(x[axis] - min_[axis], min_[axis] + cells_[axis] * dx_ - x[axis]);
+    }
+    double wallDistance(const openvdb::Vec3d& x) const {
+        return std::min({wallDistance(x, 0), wallDistance(x, 1), wallDistance(x, 2)});
     }
     // Row-major key of a cell, unique over the domain (used to sort particles by cell).
     int64_t cellKey(const openvdb::Coord& c) const {

@@ -99,7 +99,8 @@ void fillEmptyFaces(const MacVelocity& mass, int layers, MacVelocity& u) {
 
 void extrapolateVelocity(const GridGeometry& g, const SolidSet& solids,
                          const std::array<FloatGrid::Ptr, 3>& faceWeights,
-                         const FluidCellIndex& cells, int layers, MacVelocity& u) {
+                         const FluidCellIndex& cells, int layers, bool noSlip,
+                         MacVelocity& u) {
     for (int a = 0; a < 3; ++a) {
         auto valid = validFaces(a, *faceWeights[a], cells, *u.comp[a]);
         extendComponent(*u.comp[a], *valid, layers);
@@ -121,6 +122,10 @@ void extrapolateVelocity(const GridGeometry& g, const SolidSet& solids,
                 if (w.getValue(c) > 0) continue;
                 const openvdb::Vec3d x = g.faceCenter(c, a);
                 if (solids.empty() || solids.phi(x) > 0) continue;
+                if (noSlip) {
+                    it.setValue(float(solids.velocity(x)[a]));
+                    continue;
+                }
                 openvdb::Vec3d s = c.asVec3d();
                 s[a] -= 0.5;
                 const openvdb::Vec3d v = sampler.velocity(s);

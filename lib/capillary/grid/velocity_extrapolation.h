@@ -17,7 +17,10 @@
 //    part of the velocity relative to the solid is removed,
 //        u ← u − ((u − u_s)·n) n,
 //    so the fluid can slide along a solid but not enter it (n the solid normal; on a
-//    wall face n = e_a, so u_a = u_s,a = 0).
+//    wall face n = e_a, so u_a = u_s,a = 0). With `noSlip` (a viscous fluid) the faces
+//    inside a solid take the solid's velocity whole, u ← u_s, so that grid→particle
+//    transfer and advection near the solid see the no-slip wall the viscosity step
+//    imposed, not an inviscid slip velocity.
 #pragma once
 
 #include "capillary/geometry/solid_set.h"
@@ -34,6 +37,7 @@ void fillEmptyFaces(const MacVelocity& mass, int layers, MacVelocity& u);
 
 void extrapolateVelocity(const GridGeometry& g, const SolidSet& solids,
                          const std::array<openvdb::FloatGrid::Ptr, 3>& faceWeights,
-                         const FluidCellIndex& cells, int layers, MacVelocity& u);
+                         const FluidCellIndex& cells, int layers, bool noSlip,
+                         MacVelocity& u);
 
 }  // namespace capillary

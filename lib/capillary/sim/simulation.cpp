@@ -76,6 +76,7 @@ SubstepStats Simulation::substep(const TimeStep& ts) {
     { ScopedStage s(t, Stage::FluidSdf);            buildFluidSdf(); }
     { ScopedStage s(t, Stage::Curvature);           computeCurvature(); }
     { ScopedStage s(t, Stage::ParticlesToGrid);     particlesToGrid(dt); }
+    { ScopedStage s(t, Stage::Viscosity);           solveViscosity(dt, stats); }
     { ScopedStage s(t, Stage::Pressure);            solvePressure(dt, stats); }
     { ScopedStage s(t, Stage::ExtrapolateVelocity); extrapolateVelocity(); }
     { ScopedStage s(t, Stage::GridToParticles);     gridToParticles(stats); }
@@ -138,6 +139,28 @@ void Simulation::particlesToGrid(double dt) {
     }
 }
 
+// 7. Implicit variational viscosity (skipped without μ); before the pressure, which
+// makes its result divergence-free again (solvers/viscosity_solve.h says why).
+void Simulation::solveViscosity(double dt, SubstepStats& stats) {
+    if (scene_.fluid.viscosity <= 0) return;
+    const ViscosityResult r = capillary::solveViscosity(viscosityInputs(dt), u_);
+    stats.viscosityIterations = r.solve.iterations;
+}
+
+ViscosityInputs Simulation::viscosityInputs(double dt) const {
+    ViscosityInputs in;
+    in.geometry = &geometry_;
+    in.phi = phi_.get();
+    in.solids = &solids_;
+    in.band = band_.get();
+    in.density = scene_.fluid.density;
+    in.viscosity = scene_.fluid.viscosity;
+    in.dt = dt;
+    in.walls = scene_.domain.walls;
+    in.solve.rtol = scene_.solver.viscosityRtol;
+    return in;
+}
+
 // 8. Variational pressure projection.
 void Simulation::solvePressure(double dt, SubstepStats& stats) {
     cells_ = std::make_unique<FluidCellIndex>(
@@ -170,7 +193,9 @@ PressureInputs Simulation::pressureInputs(double dt) const {
 
 // 9. Velocity into the air band and the solids.
 void Simulation::extrapolateVelocity() {
-    capillary::extrapolateVelocity(geometry_, solids_, weights_, *cells_, bandLayers_ + 1, u_);
+    const bool noSlip = scene_.fluid.viscosity > 0;
+    capillary::extrapolateVelocity(geometry_, solids_, weights_, *cells_, bandLayers_ + 1,
+                                   noSlip, u_);
 }
 
 // 10. Grid→particle transfer, then reseeding.

@@ -6,8 +6,8 @@
 //       SubstepStats s = sim.substep(ts);
 //   }
 //
-// Stages not built yet (contact angle, viscosity) arrive with their issues
-// and take their places in substep() between the ones here.
+// The contact-angle stage (DESIGN stage 4) arrives with its issue and takes its place
+// in substep() between the ones here.
 #pragma once
 
 #include "capillary/core/scene.h"
@@ -21,6 +21,7 @@
 #include "capillary/particles/particles.h"
 #include "capillary/sim/time_step.h"
 #include "capillary/solvers/pressure_projection.h"
+#include "capillary/solvers/viscosity_solve.h"
 
 #include <memory>
 #include <optional>
@@ -38,7 +39,7 @@ struct SubstepStats {
     double maxSpeed = 0;        // m/s over particles
     int pressureIterations = 0;
     double pressureResidual = 0;
-    int viscosityIterations = 0;  // 0 until the viscosity stage lands
+    int viscosityIterations = 0;  // 0 when the scene has no viscosity
     size_t reseedAdded = 0, reseedRemoved = 0;
     StageTimes seconds;
 };
@@ -69,6 +70,8 @@ public:
     // cells, density, rtol) for time step dt, without a target divergence: what the
     // pressure stage solves, for tests and benchmarks to solve again.
     PressureInputs pressureInputs(double dt) const;
+    // The viscosity system's inputs (φf, solids, band, μ, rtol) for time step dt.
+    ViscosityInputs viscosityInputs(double dt) const;
 
     double fluidVolume() const;       // Σ clamp(½ − φf/dx, 0, 1) dx³ over domain cells
     double maxParticleSpeed() const;
@@ -81,6 +84,7 @@ private:
     void buildFluidSdf();
     void computeCurvature();
     void particlesToGrid(double dt);
+    void solveViscosity(double dt, SubstepStats& stats);
     void solvePressure(double dt, SubstepStats& stats);
     void extrapolateVelocity();
     void gridToParticles(SubstepStats& stats);

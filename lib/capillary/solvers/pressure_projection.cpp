@@ -2,6 +2,7 @@
 
 #include "capillary/core/error.h"
 #include "capillary/solvers/petsc_session.h"
+#include "capillary/solvers/petsc_system.h"
 
 #include <openvdb/tree/LeafManager.h>
 #include <petscmat.h>
@@ -14,23 +15,6 @@
 namespace capillary {
 
 namespace {
-
-// Owns the PETSc objects of one projection, so that an exception (a failed solve)
-// releases them too.
-struct PetscObjects {
-    Mat A = nullptr;
-    Vec b = nullptr, x = nullptr, xAll = nullptr;
-    VecScatter toAll = nullptr;
-    MatNullSpace nullspace = nullptr;
-    ~PetscObjects() {
-        if (toAll) VecScatterDestroy(&toAll);
-        if (xAll) VecDestroy(&xAll);
-        if (nullspace) MatNullSpaceDestroy(&nullspace);
-        if (x) VecDestroy(&x);
-        if (b) VecDestroy(&b);
-        if (A) MatDestroy(&A);
-    }
-};
 
 // A fluid–air face of the ghost-fluid free surface: θ (clamped, ghostFraction) and the
 // interface pressure p_Γ = σκ_Γ there (see the header). One per thread: it holds accessors.
@@ -126,16 +110,11 @@ PressureResult projectPressure(const PressureInputs& in, MacVelocity& u) {
     result.pressure->setName("pressure");
     if (cells.size() == 0) return result;
 
-    const PetscInt N = PetscInt(cells.size());
-    PetscInt nLocal = PETSC_DECIDE, nGlobal = N;
-    CAPILLARY_PETSC(PetscSplitOwnership(PETSC_COMM_WORLD, &nLocal, &nGlobal));
-    PetscInt rStart = 0;
-    CAPILLARY_PETSC(MPI_Scan(&nLocal, &rStart, 1, MPIU_INT, MPI_SUM, PETSC_COMM_WORLD));
-    rStart -= nLocal;
-    const PetscInt rEnd = rStart + nLocal;
+    PetscSystem sys(cells.size(), 7, 6);
+    const int64_t rStart = sys.rowStart(), rEnd = sys.rowEnd();
 
     // Assemble this rank's rows in parallel over leaves of the index grid.
-    std::vector<Row> local(static_cast<size_t>(nLocal));
+    std::vector<Row> local(static_cast<size_t>(rEnd - rStart));
     openvdb::tree::LeafManager<const openvdb::Int32Tree> leaves(cells.rows().tree());
     tbb::parallel_for(leaves.leafRange(), [&](const auto& range) {
         FluidCellIndex::Reader rows = cells.reader();
@@ -157,42 +136,19 @@ PressureResult projectPressure(const PressureInputs& in, MacVelocity& u) {
             }
     });
 
-    PetscObjects o;
-    Mat& A = o.A;
-    Vec &b = o.b, &x = o.x;
-    CAPILLARY_PETSC(MatCreateAIJ(PETSC_COMM_WORLD, nLocal, nLocal, N, N, 7, nullptr, 6, nullptr, &A));
-    CAPILLARY_PETSC(MatSetOption(A, MAT_SPD, PETSC_TRUE));
-    CAPILLARY_PETSC(MatCreateVecs(A, &x, &b));
     int touchesAir = 0;
     for (const Row& r : local) {
-        const PetscInt row = PetscInt(r.row);
-        CAPILLARY_PETSC(MatSetValues(A, 1, &row, r.n, r.cols, r.vals, INSERT_VALUES));
-        CAPILLARY_PETSC(VecSetValue(b, row, r.rhs, INSERT_VALUES));
+        sys.setRow(r.row, r.n, r.cols, r.vals, r.rhs);
         touchesAir |= r.touchesAir;
     }
-    CAPILLARY_PETSC(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
-    CAPILLARY_PETSC(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
-    CAPILLARY_PETSC(VecAssemblyBegin(b));
-    CAPILLARY_PETSC(VecAssemblyEnd(b));
+    sys.assemble();
     int anyAir = 0;
     MPI_Allreduce(&touchesAir, &anyAir, 1, MPI_INT, MPI_MAX, PETSC_COMM_WORLD);
-    MatNullSpace& nullspace = o.nullspace;
-    if (!anyAir) {  // closed container, completely full: p is defined up to a constant
-        CAPILLARY_PETSC(MatNullSpaceCreate(PETSC_COMM_WORLD, PETSC_TRUE, 0, nullptr, &nullspace));
-        CAPILLARY_PETSC(MatSetNullSpace(A, nullspace));
-        CAPILLARY_PETSC(MatNullSpaceRemove(nullspace, b));
-    }
+    if (!anyAir) sys.setConstantNullSpace();  // closed and full: p up to a constant
 
-    result.solve = solveSpd(A, b, x, in.solve);
-
+    result.solve = solveSpd(sys.A(), sys.b(), sys.x(), in.solve);
     // Every rank needs p on all cells for the velocity update (replicated state).
-    VecScatter& toAll = o.toAll;
-    Vec& xAll = o.xAll;
-    CAPILLARY_PETSC(VecScatterCreateToAll(x, &toAll, &xAll));
-    CAPILLARY_PETSC(VecScatterBegin(toAll, x, xAll, INSERT_VALUES, SCATTER_FORWARD));
-    CAPILLARY_PETSC(VecScatterEnd(toAll, x, xAll, INSERT_VALUES, SCATTER_FORWARD));
-    const PetscScalar* p = nullptr;
-    CAPILLARY_PETSC(VecGetArrayRead(xAll, &p));
+    const PetscScalar* p = sys.gatherSolution();
 
     // Pressure grid on the index topology.
     result.pressure->tree().topologyUnion(cells.rows().tree());
@@ -237,7 +193,6 @@ PressureResult projectPressure(const PressureInputs& in, MacVelocity& u) {
         });
     }
 
-    CAPILLARY_PETSC(VecRestoreArrayRead(xAll, &p));
     return result;
 }
 

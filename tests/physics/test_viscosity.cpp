@@ -1,0 +1,133 @@
+// The variational viscosity step (solvers/viscosity_solve.h) against flows with known
+// answers.
+//
+// Plane Poiseuille flow: a slab of liquid (μ = 1 Pa·s) between two collider plates a gap
+// H = 1 mm apart falls under gravity; within a few viscous times τ = ρH²/(π²μ) ≈ 0.1 ms
+// its middle reaches the steady profile v(x) = ρg (x − x0)(x1 − x)/(2μ) (peak 1.23 mm/s).
+// The plates' surfaces sit a quarter voxel off the face lattice, so the no-slip ghost
+// values (not the face positions) must put the walls where they are; the domain walls
+// are free-slip symmetry planes, so the slab is infinite in z. There are no periodic
+// boundaries, so the slab has ends: its free top and bottom. The viscous step is not
+// divergence-free there and the projection after it corrects the whole column,
+// uniformly, by an amount that falls as 1/length (measured at 16 cells across: core
+// 2.4%, 1.3%, 0.7% fast for slabs 6, 12, 24 H long); the slab here is 24 H long and the
+// profile is read at its mid-height. Asserted: max |v − v_exact| / v_max within 2% at 16
+// and 32 cells across the gap and 3% at 8 (measured 1.5%, 0.7%, 0.5%; the solve alone
+// converges at second order, the 32-cell figure is held by the ends).
+//
+// Rigid rotation: ε = 0 for a rigid motion and the stress is symmetric, so a spinning
+// ball of very viscous liquid (μ = 1 Pa·s, ω = 20 rad/s, R = 6 mm) in free flight keeps
+// its angular momentum: within 1% over 100 substeps (20 ms), and within 0.5% of the same
+// ball without viscosity (what APIC alone keeps). A viscous step that damped rotation
+// (a drag, or a Laplacian form without the free-surface traction) would spin the ball
+// down on the viscous time ρR²/μ ≈ 36 ms, i.e. by tens of per cent here.
+#include "physics_util.h"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace capillary;
+
+namespace {
+
+constexpr double kRho = 1000, kMu = 1.0, kG = 9.81, kGap = 1e-3, kSlab = 24 * kGap;
+
+// max |v − v_exact| / v_max over the gap at the slab's mid-height.
+double poiseuilleError(int cellsAcross) {
+    const double dx = kGap / cellsAcross;
+    const double x0 = 1.25 * dx, x1 = x0 + kGap;  // plate surfaces, off the face lattice
+    const double width = x1 + 1.75 * dx;          // 3 cells beyond each plate surface
+    const std::string yaml = fmt::format(R"(
+domain: {{min: [0, 0, 0], max: [{w}, {ymax}, {zmax}], dx: {dx}, walls: free_slip}}
+time: {{fps: 1000}}
+gravity: [0, -{g}, 0]
+fluid:
+  density: {rho}
+  viscosity: {mu}
+  bodies:
+    - box: {{min: [0, {y0}, 0], max: [{w}, {y1}, {zmax}]}}
+colliders:
+  - box: {{min: [-1, -1, -1], max: [{x0}, 1, 1]}}
+  - box: {{min: [{x1}, -1, -1], max: [1, 1, 1]}}
+solver: {{viscosity_rtol: 1.0e-10, density_correction: 0}}
+)",
+        fmt::arg("w", width), fmt::arg("ymax", kSlab + 4 * kGap), fmt::arg("zmax", 4 * dx),
+        fmt::arg("dx", dx), fmt::arg("g", kG), fmt::arg("rho", kRho), fmt::arg("mu", kMu),
+        fmt::arg("y0", 2 * kGap), fmt::arg("y1", kSlab + 2 * kGap), fmt::arg("x0", x0),
+        fmt::arg("x1", x1));
+    // (density_correction 0: its target divergence would stir this slow flow, 1 mm/s.)
+    Simulation sim(test::sceneFrom(yaml));
+    test::runUntil(sim, 2e-3);  // 20 viscous times; the slab falls ~2 µm
+
+    const GridGeometry& g = sim.geometry();
+    const double exactPeak = kRho * kG * kGap * kGap / (8 * kMu);
+    auto v = sim.velocity().comp[1]->getConstAccessor();
+    const int j = int(std::lround((2 * kGap + kSlab / 2) / dx));
+    double error = 0, peak = 0;
+    for (int i = 0; i < g.cells()[0]; ++i) {
+        const double x = (i + 0.5) * dx;
+        if (x <= x0 || x >= x1) continue;
+        double down = 0;
+        for (int k = 0; k < g.cells()[2]; ++k) down -= v.getValue({i, j, k});
+        down /= g.cells()[2];
+        const double exact = kRho * kG * (x - x0) * (x1 - x) / (2 * kMu);
+        error = std::max(error, std::abs(down - exact) / exactPeak);
+        peak = std::max(peak, down);
+    }
+    std::printf("Poiseuille, %d cells across: peak %.4f mm/s (exact %.4f), max error %.2f%% "
+                "of the peak\n",
+                cellsAcross, 1e3 * peak, 1e3 * exactPeak, 100 * error);
+    return error;
+}
+
+// L_z per particle, and ω_z = L_z / I_z, of the particles about their centroid.
+struct Spin { double L, omega; };
+Spin spinZ(const Particles& p) {
+    const openvdb::Vec3d c = test::particleCentroid(p);
+    double L = 0, I = 0;
+    for (size_t i = 0; i < p.size(); ++i) {
+        const openvdb::Vec3d r = openvdb::Vec3d(p.position[i]) - c;
+        const openvdb::Vec3d v(p.velocity[i]);
+        L += r[0] * v[1] - r[1] * v[0];
+        I += r[0] * r[0] + r[1] * r[1];
+    }
+    return {L / double(p.size()), L / I};
+}
+
+}  // namespace
+
+TEST(Viscosity, PlanePoiseuilleProfile) {
+    EXPECT_LT(poiseuilleError(8), 0.03);
+    EXPECT_LT(poiseuilleError(16), 0.02);
+    EXPECT_LT(poiseuilleError(32), 0.02);
+}
+
+TEST(Viscosity, RigidRotationIsNotDamped) {
+    const char* kBall = R"(
+domain: {min: [0, 0, 0], max: [0.024, 0.024, 0.024], dx: 0.001}
+gravity: [0, 0, 0]
+fluid:
+  viscosity: 1.0
+  bodies:
+    - sphere: {center: [0.012, 0.012, 0.012], radius: 0.006, angular_velocity: [0, 0, 20]}
+)";
+    // ω = L/I also falls as the ball flattens under its spin (I grows; measured 5% with
+    // μ = 0, 1.7% at μ = 1 Pa·s, which resists the flattening), so L is what is asserted.
+    auto run = [&](double mu) {
+        Simulation sim(test::sceneFrom(kBall, {fmt::format("fluid.viscosity={}", mu)}));
+        const Spin s0 = spinZ(sim.particles());
+        int iterations = 0;
+        for (int i = 0; i < 100; ++i)
+            iterations = sim.substep({/*dt=*/2e-4, StepLimit::Cfl}).viscosityIterations;
+        const Spin s1 = spinZ(sim.particles());
+        std::printf("spinning ball, mu = %g Pa s, 100 substeps: L per particle %.4f%%, omega "
+                    "%.3f%% (%d viscosity iterations in the last)\n",
+                    mu, 100 * (s1.L / s0.L - 1), 100 * (s1.omega / s0.omega - 1), iterations);
+        return s1.L / s0.L;
+    };
+    const double inviscid = run(0), viscous = run(1.0);
+    EXPECT_NEAR(viscous, 1.0, 0.01);
+    EXPECT_NEAR(viscous, inviscid, 0.005);  // viscosity adds no measurable loss
+}
