@@ -1,4 +1,5 @@
-// The pressure system solved on `mpiexec -n 2` equals the one solved on 1 rank to 1e-8.
+// The pressure and viscosity systems solved on `mpiexec -n 2` equal the ones solved on 1
+// rank to 1e-8.
 //
 // Why: DESIGN builds the linear systems as global PETSc objects from the first line
 // (each rank assembles the rows of its ownership range), so the answer must not depend
@@ -20,6 +21,7 @@
 #include "capillary/sim/simulation.h"
 #include "capillary/solvers/petsc_session.h"
 #include "capillary/solvers/pressure_projection.h"
+#include "capillary/solvers/viscosity_solve.h"
 
 #include <gtest/gtest.h>
 #include <openvdb/openvdb.h>
@@ -139,6 +141,49 @@ TEST(PressureRanks, SameSolutionOnAnyRankCount) {
                     rank, size, size, double(dMax / p1Max));
         EXPECT_LT(dMax / p1Max, 1e-8);
     }
+}
+
+// The viscosity system (solvers/viscosity_solve.h) of the same splash with μ = 0.01 Pa·s,
+// advanced two substeps (with viscosity) on the given rank count, then u* = u + g dt
+// solved at rtol 1e-12. Its rows are numbered the same on every rank count (voxel order,
+// leaf by leaf), so the KSP solutions (written by -viscosity_ksp_view_solution) compare
+// entry by entry: max |u2 − u1| / max |u1| < 1e-8.
+TEST(ViscosityRanks, SameSolutionOnAnyRankCount) {
+    Simulation sim(loadSceneFromString(kScene, "<test_pressure_ranks>",
+                                       {"fluid.viscosity=0.01", "solver.viscosity_rtol=1e-12"}));
+    for (int i = 0; i < 2; ++i) sim.substep(sim.nextTimeStep(1.0));
+    ViscosityInputs in = sim.viscosityInputs(sim.lastDt());
+    MacVelocity u = sim.velocity().deepCopy();
+    for (auto it = u.comp[1]->beginValueOn(); it; ++it)
+        it.setValue(float(it.getValue() - 9.81 * in.dt));
+    const int rank = PetscSession::rank(), size = PetscSession::size();
+    const std::string solution = (size == 1 ? writeStem : compareStem) + ".viscosity.mpirun" +
+                                 std::to_string(size) + ".bin";
+    CAPILLARY_PETSC(PetscOptionsSetValue(nullptr, "-viscosity_ksp_view_solution",
+                                         ("binary:" + solution).c_str()));
+    const ViscosityResult r = solveViscosity(in, u);
+    CAPILLARY_PETSC(PetscOptionsClearValue(nullptr, "-viscosity_ksp_view_solution"));
+    std::printf("[rank %d/%d] viscosity rows %ld, iterations %d, residual %.3e of %.3e\n", rank,
+                size, long(r.rows), r.solve.iterations, r.solve.residual, r.solve.rhsNorm);
+    ASSERT_GT(r.rows, 30000);
+    if (compareStem.empty()) return;
+    ASSERT_GE(size, 2) << "the comparison is meant to run on more than one rank";
+    Vec u1 = loadSolution(compareStem + ".viscosity.mpirun1.bin"), u2 = loadSolution(solution);
+    PetscInt n1 = 0, n2 = 0;
+    CAPILLARY_PETSC(VecGetSize(u1, &n1));
+    CAPILLARY_PETSC(VecGetSize(u2, &n2));
+    ASSERT_EQ(n1, n2) << "different viscosity unknowns on " << size << " ranks";
+    PetscReal u1Max = 0, dMax = 0;
+    CAPILLARY_PETSC(VecNorm(u1, NORM_INFINITY, &u1Max));
+    CAPILLARY_PETSC(VecAXPY(u2, -1.0, u1));
+    CAPILLARY_PETSC(VecNorm(u2, NORM_INFINITY, &dMax));
+    VecDestroy(&u1);
+    VecDestroy(&u2);
+    std::printf("[rank %d/%d] viscosity KSP solution: max |u%d - u1| / max |u1| = %.3e "
+                "(tolerance 1e-8)\n",
+                rank, size, size, double(dMax / u1Max));
+    ASSERT_GT(u1Max, 0.1);
+    EXPECT_LT(dMax / u1Max, 1e-8);
 }
 
 int main(int argc, char** argv) {
