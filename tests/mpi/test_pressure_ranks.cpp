@@ -62,6 +62,25 @@ Vec loadSolution(const std::string& path) {
     PetscViewerDestroy(&viewer);
     return v;
 }
+// max |x − ref| / max |ref| of two solution files of the same length, and max |ref|.
+struct Difference { double relative, refMax; PetscInt size, refSize; };
+Difference compareSolutions(const std::string& refPath, const std::string& path) {
+    Vec ref = loadSolution(refPath), x = loadSolution(path);
+    Difference d{0, 0, 0, 0};
+    CAPILLARY_PETSC(VecGetSize(ref, &d.refSize));
+    CAPILLARY_PETSC(VecGetSize(x, &d.size));
+    if (d.size == d.refSize) {
+        PetscReal refMax = 0, dMax = 0;
+        CAPILLARY_PETSC(VecNorm(ref, NORM_INFINITY, &refMax));
+        CAPILLARY_PETSC(VecAXPY(x, -1.0, ref));
+        CAPILLARY_PETSC(VecNorm(x, NORM_INFINITY, &dMax));
+        d.refMax = double(refMax);
+        d.relative = double(dMax / refMax);
+    }
+    VecDestroy(&ref);
+    VecDestroy(&x);
+    return d;
+}
 }  // namespace
 
 TEST(PressureRanks, SameSolutionOnAnyRankCount) {
@@ -130,16 +149,11 @@ TEST(PressureRanks, SameSolutionOnAnyRankCount) {
                     rank, size, size, diff / refMax);
         EXPECT_LT(diff / refMax, 1e-6);
 
-        Vec p1 = loadSolution(compareStem + ".mpirun1.bin"), p2 = loadSolution(solution);
-        PetscReal p1Max = 0, dMax = 0;
-        CAPILLARY_PETSC(VecNorm(p1, NORM_INFINITY, &p1Max));
-        CAPILLARY_PETSC(VecAXPY(p2, -1.0, p1));
-        CAPILLARY_PETSC(VecNorm(p2, NORM_INFINITY, &dMax));
-        VecDestroy(&p1);
-        VecDestroy(&p2);
+        const Difference d = compareSolutions(compareStem + ".mpirun1.bin", solution);
+        ASSERT_EQ(d.size, d.refSize);
         std::printf("[rank %d/%d] KSP solution: max |p%d - p1| / max |p1| = %.3e (tolerance 1e-8)\n",
-                    rank, size, size, double(dMax / p1Max));
-        EXPECT_LT(dMax / p1Max, 1e-8);
+                    rank, size, size, d.relative);
+        EXPECT_LT(d.relative, 1e-8);
     }
 }
 
@@ -168,22 +182,13 @@ TEST(ViscosityRanks, SameSolutionOnAnyRankCount) {
     ASSERT_GT(r.rows, 30000);
     if (compareStem.empty()) return;
     ASSERT_GE(size, 2) << "the comparison is meant to run on more than one rank";
-    Vec u1 = loadSolution(compareStem + ".viscosity.mpirun1.bin"), u2 = loadSolution(solution);
-    PetscInt n1 = 0, n2 = 0;
-    CAPILLARY_PETSC(VecGetSize(u1, &n1));
-    CAPILLARY_PETSC(VecGetSize(u2, &n2));
-    ASSERT_EQ(n1, n2) << "different viscosity unknowns on " << size << " ranks";
-    PetscReal u1Max = 0, dMax = 0;
-    CAPILLARY_PETSC(VecNorm(u1, NORM_INFINITY, &u1Max));
-    CAPILLARY_PETSC(VecAXPY(u2, -1.0, u1));
-    CAPILLARY_PETSC(VecNorm(u2, NORM_INFINITY, &dMax));
-    VecDestroy(&u1);
-    VecDestroy(&u2);
+    const Difference d = compareSolutions(compareStem + ".viscosity.mpirun1.bin", solution);
+    ASSERT_EQ(d.size, d.refSize) << "different viscosity unknowns on " << size << " ranks";
     std::printf("[rank %d/%d] viscosity KSP solution: max |u%d - u1| / max |u1| = %.3e "
                 "(tolerance 1e-8)\n",
-                rank, size, size, double(dMax / u1Max));
-    ASSERT_GT(u1Max, 0.1);
-    EXPECT_LT(dMax / u1Max, 1e-8);
+                rank, size, size, d.relative);
+    ASSERT_GT(d.refMax, 0.1);
+    EXPECT_LT(d.relative, 1e-8);
 }
 
 int main(int argc, char** argv) {
