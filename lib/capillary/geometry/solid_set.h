@@ -53,6 +53,11 @@ public:
         }
         return m;
     }
+    double maxRoughnessMultiplier() const {
+        double m = 1;
+        for (const Collider& c : colliders_) m = std::max(m, c.roughness.viscosityMultiplier);
+        return m;
+    }
 
 private:
     std::vector<Collider> colliders_;

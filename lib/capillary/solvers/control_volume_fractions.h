@@ -42,12 +42,7 @@ struct ControlVolumeFractions {
                                           const SolidSet& solids, const openvdb::MaskGrid& region);
 };
 
-// Index-space offsets from voxel c of its face a (c − ½e_a) and its edge a (c − ½(e_b + e_d)).
-inline openvdb::Vec3d faceOffset(int a) {
-    openvdb::Vec3d o(0.0);
-    o[a] = -0.5;
-    return o;
-}
+// Index-space offset from voxel c of its edge a (c − ½(e_b + e_d)).
 inline openvdb::Vec3d edgeOffset(int a) {
     openvdb::Vec3d o(-0.5);
     o[a] = 0.0;

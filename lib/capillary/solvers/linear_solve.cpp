@@ -31,19 +31,31 @@ SolveResult solveSpd(Mat A, Vec b, Vec x, const SolveOptions& o) {
     // The true (unpreconditioned) residual, so that rtol and the residual in stats.csv
     // mean the same for every preconditioner; free for CG.
     setDefaultOption(p, "ksp_norm_type", "unpreconditioned");
-    setDefaultOption(p, "pc_type", "hypre");
-    setDefaultOption(p, "pc_hypre_type", "boomeramg");
-    setDefaultOption(p, "pc_hypre_boomeramg_coarsen_type", "HMIS");
-    setDefaultOption(p, "pc_hypre_boomeramg_interp_type", "ext+i");
-    setDefaultOption(p, "pc_hypre_boomeramg_P_max", "4");
-    setDefaultOption(p, "pc_hypre_boomeramg_strong_threshold", "0.5");
-    setDefaultOption(p, "pc_hypre_boomeramg_agg_nl", "1");
+    // The preconditioner: the user's -<prefix>pc_type, else this system's default — set on
+    // the PC, not in the options database, where it would look like the user's choice to
+    // every later solve with the same prefix.
+    char given[64] = "";
+    PetscBool userPc = PETSC_FALSE;
+    CAPILLARY_PETSC(PetscOptionsGetString(nullptr, nullptr, ("-" + p + "pc_type").c_str(), given,
+                                          sizeof given, &userPc));
+    const std::string pcType = userPc ? std::string(given) : o.defaultPc;
+    if (pcType == "hypre") {
+        setDefaultOption(p, "pc_hypre_type", "boomeramg");
+        setDefaultOption(p, "pc_hypre_boomeramg_coarsen_type", "HMIS");
+        setDefaultOption(p, "pc_hypre_boomeramg_interp_type", "ext+i");
+        setDefaultOption(p, "pc_hypre_boomeramg_P_max", "4");
+        setDefaultOption(p, "pc_hypre_boomeramg_strong_threshold", "0.5");
+        setDefaultOption(p, "pc_hypre_boomeramg_agg_nl", "1");
+    }
 
     KSP ksp;
     CAPILLARY_PETSC(KSPCreate(PetscObjectComm(PetscObject(A)), &ksp));
     CAPILLARY_PETSC(KSPSetOptionsPrefix(ksp, p.c_str()));
     CAPILLARY_PETSC(KSPSetOperators(ksp, A, A));
     CAPILLARY_PETSC(KSPSetTolerances(ksp, o.rtol, o.atol, PETSC_DEFAULT, o.maxIterations));
+    PC pc;
+    CAPILLARY_PETSC(KSPGetPC(ksp, &pc));
+    CAPILLARY_PETSC(PCSetType(pc, pcType.c_str()));
     CAPILLARY_PETSC(KSPSetFromOptions(ksp));
 
     SolveResult r;

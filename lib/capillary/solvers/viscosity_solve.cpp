@@ -16,6 +16,7 @@ namespace {
 
 constexpr double kThetaMin = 0.1;     // see the header: no-slip ghost clamp
 constexpr double kMassFloor = 1e-3;   // see the header: V_min of air faces in a stencil
+constexpr double kJacobiUpTo = 100;   // see the header: the default PC by stiffness
 
 using openvdb::Coord;
 using openvdb::Vec3d;
@@ -307,7 +308,11 @@ ViscosityResult solveViscosity(const ViscosityInputs& in, MacVelocity& u) {
     });
     for (const Row& r : local) sys.setRow(r.row, r.n, r.cols, r.vals, r.rhs);
     sys.assemble();
-    result.solve = solveSpd(sys.A(), sys.b(), sys.x(), in.solve);
+    SolveOptions solve = in.solve;
+    const double r = in.viscosity * in.solids->maxRoughnessMultiplier() * in.dt /
+                     (in.density * g.dx() * g.dx());
+    solve.defaultPc = r <= kJacobiUpTo ? "jacobi" : "hypre";
+    result.solve = solveSpd(sys.A(), sys.b(), sys.x(), solve);
     const PetscScalar* x = sys.gatherSolution();
 
     // The unknowns take the solution; collider faces the collider's velocity (no-slip).
