@@ -8,6 +8,9 @@ if(CORE_TESTS)
     PROPERTIES LABELS core)
 endif()
 
+# geometry: mesh input and checks, mesh signed distance (label geometry).
+add_subdirectory(geometry)
+
 # physics: solver tests with analytic answers; mpi: tests run under mpiexec with their
 # rank count; cli: the drivers' command-line behaviour; regression: small cases compared
 # with stored metrics; openfoam: the interFoam cases and the comparison tooling.

@@ -1,0 +1,312 @@
+// capillary/geometry/mesh_sdf.cpp — see mesh_sdf.h.
+#include "capillary/geometry/mesh_sdf.h"
+
+#include "capillary/core/error.h"
+
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <fmt/format.h>
+#include <openvdb/tools/Morphology.h>
+#include <openvdb/tools/Prune.h>
+#include <openvdb/tools/SignedFloodFill.h>
+#include <openvdb/tree/LeafManager.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <unordered_map>
+
+namespace capillary {
+
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+using Triangle = Kernel::Triangle_3;
+using TriangleIt = std::vector<Triangle>::const_iterator;
+using Primitive = CGAL::AABB_triangle_primitive<Kernel, TriangleIt>;
+using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+using Hint = Tree::Point_and_primitive_id;
+using openvdb::Vec3d;
+
+constexpr double kFeatureEps = 1e-7;  // a barycentric weight below this is zero
+
+Vec3d toVdb(const Point& p) { return Vec3d(p.x(), p.y(), p.z()); }
+
+// Barycentric weights of p (on the triangle's plane) in triangle abc (Ericson, Real-Time
+// Collision Detection, 3.4), clamped to [0, 1] against round-off.
+Vec3d barycentric(const Vec3d& p, const Vec3d& a, const Vec3d& b, const Vec3d& c) {
+    const Vec3d v0 = b - a, v1 = c - a, v2 = p - a;
+    const double d00 = v0.dot(v0), d01 = v0.dot(v1), d11 = v1.dot(v1);
+    const double d20 = v2.dot(v0), d21 = v2.dot(v1);
+    const double den = d00 * d11 - d01 * d01;
+    double v = (d11 * d20 - d01 * d21) / den, w = (d00 * d21 - d01 * d20) / den;
+    v = std::clamp(v, 0.0, 1.0);
+    w = std::clamp(w, 0.0, 1.0);
+    return Vec3d(std::max(0.0, 1.0 - v - w), v, w);
+}
+
+// Interior angle of triangle abc at a.
+double angleAt(const Vec3d& a, const Vec3d& b, const Vec3d& c) {
+    const Vec3d u = (b - a).unitSafe(), v = (c - a).unitSafe();
+    return std::atan2(u.cross(v).length(), u.dot(v));
+}
+
+}  // namespace
+
+struct MeshSdf::Impl {
+    TriangleMesh mesh;
+    std::vector<Triangle> triangles;  // CGAL copies, referenced by the tree's primitives
+    Tree tree;
+    std::vector<Vec3d> faceNormal;    // unit, per triangle
+    std::vector<Vec3d> edgeNormal;    // 3 per triangle: edge k is opposite corner k
+    std::vector<char> edgeBorder;     // 3 per triangle
+    std::vector<Vec3d> vertexNormal;  // angle-weighted, per point
+    std::vector<char> vertexBorder;
+    int64_t borderEdges = 0;
+
+    struct Query {
+        ClosestPoint c;
+        double phi = 0;
+        Hint hint;
+    };
+
+    // Closest point and signed distance; `hint` (a previous answer) speeds the search.
+    Query query(const Vec3d& x, const Hint* hint) const {
+        const Point q(x[0], x[1], x[2]);
+        Query r;
+        r.hint = hint ? tree.closest_point_and_primitive(q, *hint) : tree.closest_point_and_primitive(q);
+        const int64_t f = int64_t(r.hint.second - triangles.begin());
+        const auto& t = mesh.triangles[f];
+        r.c.triangle = f;
+        r.c.point = toVdb(r.hint.first);
+        r.c.barycentric = barycentric(r.c.point, mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
+        r.c.distance = (x - r.c.point).length();
+        // The feature: corners with weight ~0 are not on it.
+        const Vec3d& b = r.c.barycentric;
+        const int zeros = (b[0] <= kFeatureEps) + (b[1] <= kFeatureEps) + (b[2] <= kFeatureEps);
+        Vec3d n;
+        if (zeros == 0) {
+            n = faceNormal[f];
+        } else if (zeros == 1) {
+            const int k = b[0] <= kFeatureEps ? 0 : (b[1] <= kFeatureEps ? 1 : 2);
+            n = edgeNormal[3 * f + k];
+            r.c.onBorder = edgeBorder[3 * f + k];
+        } else {
+            const int k = b[0] > kFeatureEps ? 0 : (b[1] > kFeatureEps ? 1 : 2);
+            n = vertexNormal[t[k]];
+            r.c.onBorder = vertexBorder[t[k]];
+        }
+        r.phi = n.dot(x - r.c.point) < 0 ? -r.c.distance : r.c.distance;
+        return r;
+    }
+};
+
+MeshSdf::MeshSdf(TriangleMesh mesh) : impl_(std::make_unique<Impl>()) {
+    Impl& m = *impl_;
+    m.mesh = std::move(mesh);
+    const auto& P = m.mesh.points;
+    const auto& T = m.mesh.triangles;
+    CAPILLARY_REQUIRE(!T.empty(), m.mesh.source, "the mesh has no triangles");
+    const size_t nf = T.size();
+
+    // Face normals, and the angle-weighted vertex pseudo-normals.
+    m.faceNormal.resize(nf);
+    m.vertexNormal.assign(P.size(), Vec3d(0.0));
+    m.vertexBorder.assign(P.size(), 0);
+    for (size_t f = 0; f < nf; ++f) {
+        const Vec3d &a = P[T[f][0]], &b = P[T[f][1]], &c = P[T[f][2]];
+        const Vec3d n = (b - a).cross(c - a).unitSafe();
+        m.faceNormal[f] = n;
+        m.vertexNormal[T[f][0]] += angleAt(a, b, c) * n;
+        m.vertexNormal[T[f][1]] += angleAt(b, c, a) * n;
+        m.vertexNormal[T[f][2]] += angleAt(c, a, b) * n;
+    }
+
+    // Edge pseudo-normals: the sum of the normals of the faces sharing the edge (two on
+    // a manifold, one on a border, more on a non-manifold edge).
+    auto key = [](uint32_t u, uint32_t v) {
+        return (uint64_t(std::min(u, v)) << 32) | uint64_t(std::max(u, v));
+    };
+    struct EdgeSum {
+        Vec3d n{0.0};
+        int faces = 0;
+    };
+    std::unordered_map<uint64_t, EdgeSum> edges;
+    edges.reserve(3 * nf);
+    for (size_t f = 0; f < nf; ++f)
+        for (int k = 0; k < 3; ++k) {
+            EdgeSum& e = edges[key(T[f][(k + 1) % 3], T[f][(k + 2) % 3])];
+            e.n += m.faceNormal[f];
+            ++e.faces;
+        }
+    m.edgeNormal.resize(3 * nf);
+    m.edgeBorder.resize(3 * nf);
+    for (size_t f = 0; f < nf; ++f)
+        for (int k = 0; k < 3; ++k) {
+            const uint32_t u = T[f][(k + 1) % 3], v = T[f][(k + 2) % 3];
+            const EdgeSum& e = edges[key(u, v)];
+            m.edgeNormal[3 * f + k] = e.n;
+            m.edgeBorder[3 * f + k] = e.faces == 1;
+            if (e.faces == 1) m.vertexBorder[u] = m.vertexBorder[v] = 1;
+        }
+    for (const auto& [k, e] : edges) m.borderEdges += e.faces == 1;
+
+    // The AABB tree, built (with its k-d tree for distance queries) before any query so
+    // that queries from many threads only read it.
+    m.triangles.reserve(nf);
+    for (const auto& t : T)
+        m.triangles.emplace_back(Point(P[t[0]][0], P[t[0]][1], P[t[0]][2]),
+                                 Point(P[t[1]][0], P[t[1]][1], P[t[1]][2]),
+                                 Point(P[t[2]][0], P[t[2]][1], P[t[2]][2]));
+    m.tree.insert(m.triangles.cbegin(), m.triangles.cend());
+    m.tree.build();
+    m.tree.accelerate_distance_queries();
+}
+
+MeshSdf::~MeshSdf() = default;
+
+const TriangleMesh& MeshSdf::mesh() const { return impl_->mesh; }
+bool MeshSdf::isClosed() const { return impl_->borderEdges == 0; }
+int64_t MeshSdf::borderEdges() const { return impl_->borderEdges; }
+
+ClosestPoint MeshSdf::closestPoint(const Vec3d& x) const { return impl_->query(x, nullptr).c; }
+double MeshSdf::signedDistance(const Vec3d& x) const { return impl_->query(x, nullptr).phi; }
+
+openvdb::FloatGrid::Ptr MeshSdf::buildBand(const openvdb::math::Transform& transform, double halfWidthVoxels,
+                                           const openvdb::MaskGrid* where, BandStats* stats) const {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Impl& m = *impl_;
+    CAPILLARY_REQUIRE(transform.isLinear() && transform.hasUniformScale(), m.mesh.source,
+                      "the SDF grid needs a uniform linear transform");
+    CAPILLARY_REQUIRE(halfWidthVoxels >= 1, m.mesh.source,
+                      fmt::format("band half-width must be >= 1 voxel, got {}", halfWidthVoxels));
+    const double dx = transform.voxelSize()[0];
+    const double width = halfWidthVoxels * dx;
+    const float background = float(width);
+    using FloatTree = openvdb::FloatTree;
+    using LeafT = FloatTree::LeafNodeType;
+
+    // 1. The region to compute: `where` dilated, if given.
+    openvdb::MaskTree::Ptr region;
+    if (where) {
+        CAPILLARY_REQUIRE(where->transform() == transform, m.mesh.source,
+                          "the fluid-local mask must be on the SDF grid's transform");
+        region = std::make_shared<openvdb::MaskTree>(where->tree());
+        region->voxelizeActiveTiles();
+        openvdb::tools::dilateActiveValues(*region, int(std::ceil(halfWidthVoxels)) + 1,
+                                           openvdb::tools::NN_FACE_EDGE_VERTEX,
+                                           openvdb::tools::EXPAND_TILES);
+    }
+
+    // 2. Candidate leaves: those touched by a triangle's index-space box grown by the
+    // band (and, fluid-locally, holding part of the region).
+    auto grid = openvdb::FloatGrid::create(background);
+    grid->setTransform(transform.copy());
+    grid->setGridClass(openvdb::GRID_LEVEL_SET);
+    FloatTree& tree = grid->tree();
+    {
+        openvdb::MaskTree candidates;
+        const int pad = int(std::ceil(halfWidthVoxels)) + 1;
+        for (const auto& t : m.mesh.triangles) {
+            Vec3d lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
+            for (int k = 0; k < 3; ++k) {
+                const Vec3d s = transform.worldToIndex(m.mesh.points[t[k]]);
+                lo = openvdb::math::minComponent(lo, s);
+                hi = openvdb::math::maxComponent(hi, s);
+            }
+            const openvdb::Coord a = openvdb::Coord::floor(lo).offsetBy(-pad);
+            const openvdb::Coord b = openvdb::Coord::ceil(hi).offsetBy(pad);
+            const openvdb::Coord a8(a[0] & ~7, a[1] & ~7, a[2] & ~7);
+            for (int i = a8[0]; i <= b[0]; i += 8)
+                for (int j = a8[1]; j <= b[1]; j += 8)
+                    for (int k = a8[2]; k <= b[2]; k += 8) candidates.touchLeaf(openvdb::Coord(i, j, k));
+        }
+        for (auto it = candidates.cbeginLeaf(); it; ++it) {
+            const openvdb::Coord o = it->origin();
+            if (region) {
+                const auto* rl = region->probeConstLeaf(o);
+                if (!(rl ? !rl->isEmpty() : region->isValueOn(o))) continue;
+            }
+            tree.touchLeaf(o);
+        }
+    }
+
+    // 3. Fill the leaves in parallel.
+    std::atomic<int64_t> skipped{0}, queries{0}, rimCut{0};
+    const double halfDiagonal = 3.5 * std::sqrt(3.0) * dx;
+    openvdb::tree::LeafManager<FloatTree> leaves(tree);
+    leaves.foreach([&](LeafT& leaf, size_t) {
+        const openvdb::Coord o = leaf.origin();
+        const Impl::Query centre = m.query(transform.indexToWorld(o.asVec3d() + Vec3d(3.5)), nullptr);
+        int64_t nq = 1, ncut = 0;
+        if (centre.c.distance > width + halfDiagonal) {
+            leaf.fill(centre.phi < 0 ? -background : background, false);
+            skipped.fetch_add(1, std::memory_order_relaxed);
+            queries.fetch_add(1, std::memory_order_relaxed);
+            return;
+        }
+        const openvdb::MaskTree::LeafNodeType* rl = region ? region->probeConstLeaf(o) : nullptr;
+        const bool regionTile = region && !rl && region->isValueOn(o);
+        Hint hint = centre.hint;
+        const Vec3d centreWorld = transform.indexToWorld(o.asVec3d() + Vec3d(3.5));
+        // φ is 1-Lipschitz: a voxel whose distance is bounded below by more than the band
+        // (from the leaf centre's, or the previous voxel's along the z-row of 8) needs no
+        // query; its sign is that of the voxel the bound came from.
+        double rowBound = -1;
+        float rowSign = 1;
+        for (openvdb::Index n = 0; n < LeafT::SIZE; ++n) {
+            if (region && !regionTile && !(rl && rl->isValueOn(n))) {
+                leaf.setValueOff(n, centre.phi < 0 ? -background : background);
+                continue;
+            }
+            const openvdb::Coord ijk = leaf.offsetToGlobalCoord(n);
+            const Vec3d x = transform.indexToWorld(ijk);
+            rowBound = (n & 7) == 0 ? -1 : rowBound - dx;
+            if (rowBound > width) {
+                leaf.setValueOff(n, rowSign * background);
+                continue;
+            }
+            if (centre.c.distance - (x - centreWorld).length() > width) {
+                leaf.setValueOff(n, centre.phi < 0 ? -background : background);
+                continue;
+            }
+            const Impl::Query q = m.query(x, &hint);
+            hint = q.hint;
+            ++nq;
+            rowBound = q.c.distance;
+            rowSign = q.phi < 0 ? -1.f : 1.f;
+            const float phi = float(q.phi);
+            if (std::abs(phi) >= background) {
+                leaf.setValueOff(n, phi < 0 ? -background : background);
+            } else if (q.c.onBorder && q.c.distance > dx) {
+                ++ncut;
+                leaf.setValueOff(n, phi < 0 ? -background : background);
+            } else {
+                leaf.setValueOn(n, phi);
+            }
+        }
+        queries.fetch_add(nq, std::memory_order_relaxed);
+        rimCut.fetch_add(ncut, std::memory_order_relaxed);
+    });
+
+    const int64_t candidateLeaves = int64_t(leaves.leafCount());
+
+    // 4. Signs of the inactive values between the leaves, and tiles for empty leaves.
+    openvdb::tools::signedFloodFill(tree);
+    openvdb::tools::pruneLevelSet(tree);
+
+    if (stats) {
+        stats->candidateLeaves = candidateLeaves;
+        stats->skippedLeaves = skipped.load();
+        stats->queries = queries.load();
+        stats->rimCutVoxels = rimCut.load();
+        stats->activeVoxels = int64_t(tree.activeVoxelCount());
+        stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+    return grid;
+}
+
+}  // namespace capillary
