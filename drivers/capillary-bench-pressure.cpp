@@ -17,6 +17,7 @@
 //   capillary-bench-pressure --sizes 32,64 --methods amg,jacobi --out /tmp/b.md
 //   capillary-bench-pressure --sizes 128 --methods amg,amg-agg0,amg-st25,amg-pmis,gamg
 //   capillary-bench-pressure --sizes 64 -pressure_ksp_view          # extra PETSc options
+#include "bench_common.h"
 #include "capillary/core/error.h"
 #include "capillary/core/scene.h"
 #include "capillary/sim/simulation.h"
@@ -52,35 +53,10 @@ const std::map<std::string, Options> kMethods = {
     {"jacobi-unprec", {{"pc_type", "jacobi"}, {"ksp_norm_type", "unpreconditioned"}}},
 };
 
-std::string sceneYaml(int n) {
-    return fmt::format(R"(domain: {{min: [0, 0, 0], max: [1, 1, 1], dx: {}}}
-gravity: [0, -9.81, 0]
-fluid:
-  bodies:
-    - sphere: {{center: [0.5, 0.5, 0.5], radius: 0.35}}
-colliders:
-  - sphere: {{center: [0.5, 0.5, 0.5], radius: 0.1}}
-)",
-                       1.0 / n);
-}
-
-double peakRssGiB() {
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    return double(u.ru_maxrss) / (1024.0 * 1024.0);
-}
-
-// CPU seconds of the calling thread (PETSc and hypre run on it): against wall time it
-// tells how much of a core the solve had on a shared machine.
-double threadCpuSeconds() {
-    timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
-
-double since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
+using capillary::bench::peakRssGiB;
+using capillary::bench::sceneYaml;
+using capillary::bench::since;
+using capillary::bench::threadCpuSeconds;
 
 struct Row {
     int n = 0;

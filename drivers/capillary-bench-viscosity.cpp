@@ -43,6 +43,7 @@
 //   capillary-bench-viscosity --sizes 64,128 --mus 100,1000 --methods amg,gamg,jacobi,icc
 //   capillary-bench-viscosity --sizes 64 --mus 1 --methods amg \
 //       -viscosity_pc_hypre_boomeramg_print_statistics 1       # extra PETSc options
+#include "bench_common.h"
 #include "capillary/core/error.h"
 #include "capillary/core/scene.h"
 #include "capillary/sim/simulation.h"
@@ -81,35 +82,10 @@ const std::map<std::string, Options> kMethods = {
     {"icc", {{"pc_type", "icc"}}},
 };
 
-std::string sceneYaml(int n) {
-    return fmt::format(R"(domain: {{min: [0, 0, 0], max: [1, 1, 1], dx: {}}}
-gravity: [0, -9.81, 0]
-fluid:
-  bodies:
-    - sphere: {{center: [0.5, 0.5, 0.5], radius: 0.35}}
-colliders:
-  - sphere: {{center: [0.5, 0.5, 0.5], radius: 0.1}}
-)",
-                       1.0 / n);
-}
-
-double peakRssGiB() {
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    return double(u.ru_maxrss) / (1024.0 * 1024.0);
-}
-
-// CPU seconds of the calling thread (PETSc and hypre run on it): against wall time it
-// tells how much of a core the solve had on a shared machine.
-double threadCpuSeconds() {
-    timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
-
-double since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
+using capillary::bench::peakRssGiB;
+using capillary::bench::sceneYaml;
+using capillary::bench::since;
+using capillary::bench::threadCpuSeconds;
 
 // max |a − b| over the active faces of a that are not solid (not a domain wall, centre
 // outside the colliders), b read at the same faces: over all of them, and over the
