@@ -4,18 +4,19 @@
 // exp(−t/τ), τ = ρR²/((l − 1)(2l + 1)μ) = ρR²/(5μ), for small Ohnesorge number
 // Oh = μ/√(ρσR). The drop of test_oscillating_drop.cpp (R = 2 mm water, σ = 0.072 N/m,
 // a 5% l = 2 deformation, one octant with free-slip symmetry walls) at R/dx = 12 with
-// μ = 0.034 Pa·s: τ = 23.5 ms, one Rayleigh period, Oh = 0.09. The amplitude is the
+// μ = 0.017 and 0.068 Pa·s: τ = 47 and 12 ms against the Rayleigh period 23.4 ms,
+// Oh = 0.045 and 0.18. The amplitude is the
 // drop's quadrupole moment Q = ∫ (y² − (x² + z²)/2) dV at its extremes: t = 0 and the
 // next two (half a period apart); ln |Q| against t is fitted by least squares.
 //
-// NOT the issue's 10%: measured +23% (52 against 42.5 1/s). The numerical damping of
-// the inviscid drop cannot be measured and subtracted at this resolution: without
-// viscosity Q does not oscillate about zero but drifts oblate (to −0.9 of its initial
-// value within 1.4 periods at R/dx 12, and at 16 too) — the surface-tension gap of
-// issue 7 (the particle surface's bumps, docs/surface-tension.md), which viscosity
-// damps but does not remove. So the test holds the measured result: the decay is
-// faster than Lamb's (viscosity acts) by at most 35% — a regression bound, recorded in
-// README's limitations, until the drop itself is clean.
+// The measured decay adds a numerical damping (the particle surface and transfers) to
+// the viscous one, and the inviscid drop cannot measure it alone at this resolution (its
+// quadrupole drifts oblate instead of oscillating about zero: the surface-tension gap of
+// issue 7). The numerical part does not depend on μ (measured: rate − Lamb = 7.7, 9.7,
+// 8.3 1/s at μ = 0.017, 0.034, 0.068 Pa·s), so the test runs two viscosities and asserts
+// the viscous part through the slope: d(rate)/dμ within 10% of Lamb's 5/(ρR²) (measured
+// +1.0%: 1263 against 1250 1/(Pa·s²)), and the numerical part at most a third of Lamb's
+// rate at the larger μ (measured 8.3 of 85 1/s).
 #include "drop_util.h"
 
 #include <gtest/gtest.h>
@@ -54,10 +55,9 @@ double quadrupole(const Simulation& sim) {
     return q * dx * dx * dx;
 }
 
-}  // namespace
-
-TEST(ViscousDrop, LambDecayTime) {
-    const double mu = 0.034, dx = kR / 12;
+// Fitted decay rate (1/s) of the l = 2 quadrupole at viscosity mu, R/dx = 12.
+double decayRate(double mu) {
+    const double dx = kR / 12;
     const double rayleigh = 2 * M_PI * std::sqrt(test::kWaterRho * kR * kR * kR / (8 * test::kWaterSigma));
     const double lamb = 5 * mu / (test::kWaterRho * kR * kR);  // 1/τ
     Simulation sim(test::sceneFrom(
@@ -79,7 +79,10 @@ TEST(ViscousDrop, LambDecayTime) {
         size_t best = i;
         for (size_t j = i; j < q.size() && (j == i || q[j] * q[i] > 0); ++j)
             if (std::abs(q[j]) > std::abs(q[best])) best = j;
-        ASSERT_LT(best, q.size()) << "the drop did not oscillate";
+        if (best >= q.size()) {
+            ADD_FAILURE() << "the drop did not oscillate";
+            return std::nan("");
+        }
         te.push_back(t[best]);
         le.push_back(std::log(std::abs(q[best])));
         i = best + 1;
@@ -95,6 +98,21 @@ TEST(ViscousDrop, LambDecayTime) {
                 mu, mu / std::sqrt(test::kWaterRho * test::kWaterSigma * kR), 1e3 * te[0],
                 1e3 * te[1], 1e3 * te[2], std::exp(le[1] - le[0]), std::exp(le[2] - le[0]), rate,
                 lamb, 100 * (rate / lamb - 1), static_cast<long long>(sim.step()));
-    EXPECT_GT(rate / lamb, 1.0);
-    EXPECT_LT(rate / lamb, 1.35);
+    return rate;
+}
+
+}  // namespace
+
+TEST(ViscousDrop, LambDecayTime) {
+    const double mu1 = 0.017, mu2 = 0.068;
+    const double r1 = decayRate(mu1), r2 = decayRate(mu2);
+    const double lambSlope = 5 / (test::kWaterRho * kR * kR);  // d(1/τ)/dμ
+    const double slope = (r2 - r1) / (mu2 - mu1);
+    const double numerical = r2 - lambSlope * mu2;
+    std::printf("viscous part: d(rate)/d(mu) %.0f vs Lamb %.0f 1/(Pa s^2) (%+.1f%%); numerical "
+                "damping %.1f 1/s (%.0f%% of Lamb's rate at mu = %g)\n",
+                slope, lambSlope, 100 * (slope / lambSlope - 1), numerical,
+                100 * numerical / (lambSlope * mu2), mu2);
+    EXPECT_NEAR(slope / lambSlope, 1.0, 0.10);
+    EXPECT_LT(std::abs(numerical), lambSlope * mu2 / 3);
 }
