@@ -5,7 +5,8 @@ set(_cli ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.py)
 foreach(_case
     BadInput.test_unknown_key BadInput.test_wrong_type BadInput.test_negative_dx
     BadInput.test_missing_file BadInput.test_memory BadInput.test_unknown_set_key
-    BadInput.test_unknown_option Help.test_help_scene DefaultScene.test_default_scene)
+    BadInput.test_unknown_option BadInput.test_mesh_missing
+    BadInput.test_mesh_unscaled BadInput.test_mesh_keyframe_order Help.test_help_scene DefaultScene.test_default_scene)
   string(REGEX REPLACE ".*\\.test_" "cli_" _name ${_case})
   add_test(NAME ${_name} COMMAND /usr/bin/python3 ${_cli} -v ${_case})
   set_tests_properties(${_name} PROPERTIES LABELS cli TIMEOUT 300

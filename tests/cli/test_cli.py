@@ -2,7 +2,8 @@
 """capillary-run's command-line behaviour (ctest label cli).
 
 Asserts DESIGN's "Errors" contract: bad input (unknown key, wrong type, negative dx,
-missing file, a grid whose estimated memory exceeds the machine, an unknown option) is
+missing file, a grid whose estimated memory exceeds the machine, an unknown option, a
+missing or absurdly sized mesh, keyframes out of order) is
 rejected before the run starts, exits non-zero with a message naming the key or the
 file, and writes nothing (the --out folder does not exist afterwards). And the good path:
 the built-in scene to t = 0.05 s (one frame at 24 fps) exits 0 and writes frame.0000.vdb,
@@ -60,6 +61,17 @@ class BadInput(unittest.TestCase):
     def test_memory(self):
         self.expect_rejected([self.scene("too_much_memory.yaml")], "too_much_memory.yaml",
                              "domain.dx", "memory")
+
+    def test_mesh_missing(self):
+        self.expect_rejected([self.scene("mesh_missing.yaml")], "no_such_mesh.obj",
+                             "colliders[0].mesh")
+
+    def test_mesh_unscaled(self):
+        self.expect_rejected([self.scene("mesh_unscaled_head.yaml")], "head.off", "scale")
+
+    def test_mesh_keyframe_order(self):
+        self.expect_rejected([self.scene("mesh_keyframe_order.yaml")], "mesh_keyframe_order.yaml",
+                             "colliders[0].mesh.keyframes[2].time")
 
     def test_unknown_set_key(self):
         self.expect_rejected(["--set", "solver.cfll=0.5"], "solver.cfll")

@@ -231,7 +231,7 @@ TEST(Scene, BadOverridesFailNamingTheOverride) {
     m = errorOf(kFull, {"colliders.0.half_space.point=[0,0,0]"});  // element 0 is a box
     EXPECT_TRUE(
         contains(m,
-                 "colliders[0]: expected exactly one shape key (box | sphere | half_space), "
+                 "colliders[0]: expected exactly one shape key (box | sphere | half_space | mesh), "
                  "found box, half_space"));
     m = errorOf(kDomain, {"colliders.0.box.min=[0,0,0]"});  // a new element, blamed on its override
     EXPECT_TRUE(contains(

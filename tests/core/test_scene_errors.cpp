@@ -176,14 +176,14 @@ TEST(SceneErrors, MissingRequiredKeys) {
 TEST(SceneErrors, ListElementsNeedExactlyOneShapeKey) {
     expectAll({
         {kDomain + "colliders:\n  - {}\n", "test.yaml:3: colliders[0]",
-         "expected exactly one shape key (box | sphere | half_space), found none"},
+         "expected exactly one shape key (box | sphere | half_space | mesh), found none"},
         {kDomain + kBodies +
              "    - box: {min: [0, 0, 0], max: [1, 1, 1]}\n      sphere: {center: [0, 0, 0], "
              "radius: 1}\n",
          "test.yaml:4: fluid.bodies[0]",
          "expected exactly one shape key (box | sphere), found box, sphere"},
         {kDomain + "colliders:\n  - sphere\n", "test.yaml:3: colliders[0]",
-         "expected a map with exactly one shape key (box | sphere | half_space), found 'sphere'"},
+         "expected a map with exactly one shape key (box | sphere | half_space | mesh), found 'sphere'"},
     });
 }
 

@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -47,6 +48,36 @@ inline std::string writeOff(const std::string& name, const std::vector<Vec3d>& v
     for (const auto& x : v) o << x[0] << " " << x[1] << " " << x[2] << "\n";
     for (const auto& t : f) o << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
     return p;
+}
+
+// Wavefront OBJ (1-based corner indices).
+inline std::string writeObj(const std::string& name, const std::vector<Vec3d>& v, const std::vector<Tri>& f) {
+    const std::string p = tempPath(name);
+    std::ofstream o(p);
+    o.precision(17);
+    for (const auto& x : v) o << "v " << x[0] << " " << x[1] << " " << x[2] << "\n";
+    for (const auto& t : f) o << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+    return p;
+}
+
+// The file name of frame `frame` of a printf pattern with one integer field.
+inline std::string frameName(const std::string& pattern, int frame) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf, pattern.c_str(), frame);
+    return buf;
+}
+
+// Writes frames[i] as frame first + i of `pattern` (a name in the temp directory, e.g.
+// "ball.%04d.off"; the extension picks OFF or OBJ) with the faces f; returns the full
+// pattern path.
+inline std::string writeSequence(const std::string& pattern, int first, const std::vector<std::vector<Vec3d>>& frames,
+                                 const std::vector<Tri>& f) {
+    const bool obj = pattern.size() > 4 && pattern.substr(pattern.size() - 4) == ".obj";
+    for (size_t i = 0; i < frames.size(); ++i) {
+        const std::string name = frameName(pattern, first + int(i));
+        obj ? writeObj(name, frames[i], f) : writeOff(name, frames[i], f);
+    }
+    return tempPath(pattern);
 }
 
 // Icosahedron subdivided `levels` times (20·4^levels faces), vertices on the sphere of

@@ -149,6 +149,7 @@ public:
 private:
     YAML::Node resolveValue(const Key& key, const YAML::Node& in, const Loc& at);
     YAML::Node resolveList(const Key& key, const YAML::Node& in, const Loc& at);
+    void checkMeshSource(Collider& c) const;
     Loc child(const Loc& parent, const std::string& segment, const YAML::Node& keyNode,
               const YAML::Node& value) const;
     const Loc& loc(const std::string& path) const { return locs_.at(path); }
@@ -252,6 +253,12 @@ void Loader::applyOverride(YAML::Node root, const std::string& text) {
     }
 }
 
+bool hasRequiredChild(const std::string& path) {
+    for (const Key* k : schema::children(path))
+        if (k->required) return true;
+    return false;
+}
+
 YAML::Node Loader::resolveMap(const YAML::Node& in, const Loc& at, const std::string& pattern) {
     if (in.IsDefined() && !in.IsNull() && !in.IsMap())
         fail(at, "expected a map, found " + schema::describe(in));
@@ -284,6 +291,9 @@ YAML::Node Loader::resolveMap(const YAML::Node& in, const Loc& at, const std::st
                                     schema::typeName(key->type),
                                     key->unit.empty() ? "" : " in " + key->unit, key->help));
             if (!key->def.empty()) value = YAML::Load(key->def);
+            // An optional map with required keys of its own (a mesh's sequence) is a
+            // feature switched on by giving it: absent, it stays absent.
+            if (key->type == Type::Map && hasRequiredChild(key->path)) continue;
         }
         locs_[c.path] = c;
         out[key->name()] = resolveValue(*key, value, c);
@@ -335,12 +345,24 @@ YAML::Node Loader::resolveValue(const Key& key, const YAML::Node& in, const Loc&
 YAML::Node Loader::resolveList(const Key& key, const YAML::Node& in, const Loc& at) {
     YAML::Node out(YAML::NodeType::Sequence);
     if (!in.IsDefined() || in.IsNull()) return out;
+    if (!in.IsSequence())
+        fail(at, fmt::format("expected a list (a YAML sequence), found {}", schema::describe(in)));
+    // A list of plain maps (declared as "list[]"), e.g. keyframes.
+    if (const Key* element = schema::find(key.path + "[]")) {
+        int i = 0;
+        for (const YAML::Node& e : in) {
+            const Loc c = child(at, fmt::format("[{}]", i++), e, e);
+            if (!e.IsMap()) fail(c, "expected " + element->help + " (a map), found " + schema::describe(e));
+            locs_[c.path] = c;
+            out.push_back(resolveMap(e, c, element->path));
+        }
+        return out;
+    }
+    // A list of shapes: each element has exactly one shape key.
     std::vector<std::string> shapes;
     for (const Key* k : schema::children(key.path + "[]")) shapes.push_back(k->name());
     const std::string expected =
         fmt::format("exactly one shape key ({})", fmt::join(shapes, " | "));
-    if (!in.IsSequence())
-        fail(at, fmt::format("expected a list (a YAML sequence), found {}", schema::describe(in)));
     int i = 0;
     for (const YAML::Node& element : in) {
         const Loc e = child(at, fmt::format("[{}]", i++), element, element);
@@ -396,6 +418,34 @@ Shape shape(const std::string& kind, const YAML::Node& n) {
     return s;
 }
 
+// A mesh collider's source; a relative file is taken from the scene file's directory.
+MeshSource meshSource(const YAML::Node& n, const std::string& sceneFile) {
+    MeshSource m;
+    namespace fs = std::filesystem;
+    const fs::path file = n["file"].Scalar();
+    const fs::path sceneDir = fs::path(sceneFile).parent_path();
+    const bool fromFile = !sceneFile.empty() && sceneFile[0] != '<';
+    m.file = (file.is_relative() && fromFile ? sceneDir / file : file).lexically_normal().string();
+    m.scale = number(n["scale"]);
+    m.offset = vec3(n["offset"]);
+    if (n["sequence"].IsDefined()) {
+        m.isSequence = true;
+        m.sequence.first = integer(n["sequence"]["first"]);
+        m.sequence.last = integer(n["sequence"]["last"]);
+        m.sequence.fps = number(n["sequence"]["fps"]);
+    }
+    for (const YAML::Node& k : n["keyframes"]) {
+        RigidKeyframe f;
+        f.time = number(k["time"]);
+        f.translation = vec3(k["translation"]);
+        f.rotationAxis = vec3(k["rotation_axis"]);
+        f.rotationDegrees = number(k["rotation_degrees"]);
+        m.keyframes.push_back(f);
+    }
+    m.pivot = vec3(n["pivot"]);
+    return m;
+}
+
 Scene Loader::read(const YAML::Node& r) const {
     Scene s;
     s.sourceFile = source_;
@@ -425,6 +475,7 @@ Scene Loader::read(const YAML::Node& r) const {
         Collider c;
         c.name = fmt::format("colliders[{}].{}", s.colliders.size(), kv.first.Scalar());
         c.shape = shape(kv.first.Scalar(), kv.second);
+        if (kv.first.Scalar() == "mesh") c.isMesh = true, c.mesh = meshSource(kv.second, source_);
         c.roughness.viscosityMultiplier = number(kv.second["roughness"]["viscosity_multiplier"]);
         c.roughness.bandVoxels = number(kv.second["roughness"]["band_voxels"]);
         s.colliders.push_back(c);
@@ -475,6 +526,29 @@ double volumeInside(const Shape& s, const Vec3d& lo, const Vec3d& hi) {
     return gap2 < r * r ? std::min(box, 4.0 / 3.0 * kPi * r * r * r) : 0.0;
 }
 
+// What the scene alone can say about a mesh collider (the files are checked when they
+// are read, geometry/collider_motion.h).
+void Loader::checkMeshSource(Collider& c) const {
+    MeshSource& m = c.mesh;
+    if (m.isSequence && !m.keyframes.empty())
+        fail(loc(c.name + ".keyframes"),
+             "expected either a sequence or keyframes, found both (a sequence carries its own motion)");
+    if (m.isSequence && m.sequence.last < m.sequence.first)
+        fail(loc(c.name + ".sequence.last"),
+             fmt::format("expected last >= first, found {} < {}", m.sequence.last, m.sequence.first));
+    for (size_t i = 0; i < m.keyframes.size(); ++i) {
+        const std::string path = fmt::format("{}.keyframes[{}]", c.name, i);
+        Vec3d& a = m.keyframes[i].rotationAxis;
+        const double length = std::hypot(a[0], a[1], a[2]);
+        if (!(length > 0) || !std::isfinite(length))
+            fail(loc(path + ".rotation_axis"), fmt::format("expected a non-zero axis, found {}", str(a)));
+        for (double& x : a) x /= length;
+        if (i > 0 && !(m.keyframes[i].time > m.keyframes[i - 1].time))
+            fail(loc(path + ".time"), fmt::format("expected keyframe times to increase, found {} after {}",
+                                                  m.keyframes[i].time, m.keyframes[i - 1].time));
+    }
+}
+
 void Loader::check(Scene& s) const {
     const char* axis = "xyz";
     auto checkBox = [&](const std::string& path, const Vec3d& min, const Vec3d& max,
@@ -497,6 +571,10 @@ void Loader::check(Scene& s) const {
                                         str(s.domain.min), str(s.domain.max)));
     }
     for (Collider& c : s.colliders) {
+        if (c.isMesh) {
+            checkMeshSource(c);
+            continue;
+        }
         if (c.shape.kind == ShapeKind::Box) checkBox(c.name, c.shape.min, c.shape.max, "");
         if (c.shape.kind != ShapeKind::HalfSpace) continue;
         Vec3d& n = c.shape.normal;

@@ -31,6 +31,13 @@
 //     - box:        {min: [..] m, max: [..] m}
 //     - sphere:     {center: [..] m, radius: m}
 //     - half_space: {point: [..] m, normal: [..] (normalised on load)}
+//     - mesh:       {file: path (required; relative to the scene file), scale: = 1,
+//                    offset: [..] m = [0,0,0],
+//                    sequence: {first: (required), last: (required), fps: = 24}
+//                              (file is then a pattern: head.%04d.obj),
+//                    keyframes: [{time: s (required), translation: [..] m = [0,0,0],
+//                                 rotation_axis: [..] = [0,0,1], rotation_degrees: = 0}],
+//                    pivot: [..] m = [0,0,0]}   (sequence or keyframes, not both)
 //       each shape may add roughness: {viscosity_multiplier: = 1, band_voxels: cells = 1}
 //       (μ × multiplier within the band of the surface: the talk's 10× in one voxel)
 //   solver:
@@ -81,9 +88,37 @@ struct FluidBody {
     Vec3d angularVelocity{0, 0, 0};    // rad/s about the body's centre, initial
 };
 
+// A rigid pose of a mesh collider at a time: rotation about the collider's pivot, then
+// translation. Between keyframes the translation is linear in time and the rotation a
+// slerp; before the first and after the last the nearest keyframe holds.
+struct RigidKeyframe {
+    double time = 0;                   // s
+    Vec3d translation{0, 0, 0};        // m
+    Vec3d rotationAxis{0, 0, 1};       // normalised on load
+    double rotationDegrees = 0;
+};
+
+// Where a mesh collider's surface comes from and how it moves. World position of a file
+// vertex p at rest: scale·p + offset.
+struct MeshSource {
+    std::string file;                  // a mesh, or with a sequence a pattern holding one
+                                       // printf integer field (head.%04d.obj)
+    double scale = 1;
+    Vec3d offset{0, 0, 0};             // m
+    // A numbered sequence: frame k (first ≤ k ≤ last) is shown at time (k − first)/fps;
+    // vertices move linearly between frames, and hold the last frame after it.
+    bool isSequence = false;
+    struct Sequence { int first = 0; int last = 0; double fps = 24; } sequence;
+    // Rigid motion of a single mesh (empty: static).
+    std::vector<RigidKeyframe> keyframes;
+    Vec3d pivot{0, 0, 0};              // m, world: the rotation centre
+};
+
 struct Collider {
     std::string name;                  // "colliders[i].<shape>" for messages
-    Shape shape;
+    Shape shape;                       // analytic colliders; mesh colliders use `mesh`
+    bool isMesh = false;
+    MeshSource mesh;
     // μ × viscosityMultiplier within bandVoxels·dx of the surface (and inside it).
     struct Roughness { double viscosityMultiplier = 1; double bandVoxels = 1; } roughness;
 };

@@ -93,7 +93,7 @@ std::vector<Key> declare() {
     add(motion("fluid.bodies[].sphere"));
     add({
         k("colliders", T::List, "", opt, "", kAny,
-          "static solids; each element has one shape key: box | sphere | half_space"),
+          "solids; each element has one shape key: box | sphere | half_space | mesh"),
         k("colliders[].box", T::Map, "", opt, "", kAny, "a solid axis-aligned box"),
         k("colliders[].box.min", T::Vec3, "m", req, "", kAny, "lower corner"),
         k("colliders[].box.max", T::Vec3, "m", req, "", kAny, "upper corner; > min on each axis"),
@@ -113,6 +113,42 @@ std::vector<Key> declare() {
           "plane normal pointing into the air, non-zero (normalised on load)"),
     });
     add(roughness("colliders[].half_space"));
+    add({
+        k("colliders[].mesh", T::Map, "", opt, "", kAny,
+          "a triangle-mesh solid (OFF, OBJ, PLY, STL), static, a numbered sequence, or moved "
+          "by rigid keyframes (geometry/collider_motion.h)"),
+        k("colliders[].mesh.file", T::String, "", req, "", kAny,
+          "mesh file, relative to the scene file's directory; with sequence, a pattern with "
+          "one integer field (head.%04d.obj)"),
+        k("colliders[].mesh.scale", T::Number, "", opt, "1", kPositive,
+          "world position = scale * file position + offset (head.off is 17.4 units tall: "
+          "0.0138 makes it 24 cm)"),
+        k("colliders[].mesh.offset", T::Vec3, "m", opt, "[0, 0, 0]", kAny,
+          "added after scaling"),
+        k("colliders[].mesh.sequence", T::Map, "", opt, "", kAny,
+          "a numbered sequence of meshes with one topology; vertices move linearly between "
+          "frames"),
+        k("colliders[].mesh.sequence.first", T::Integer, "", req, "", kNonNegative,
+          "first frame number, shown at t = 0"),
+        k("colliders[].mesh.sequence.last", T::Integer, "", req, "", kNonNegative,
+          "last frame number (>= first), held after it"),
+        k("colliders[].mesh.sequence.fps", T::Number, "1/s", opt, "24", kPositive,
+          "frames of the sequence per second"),
+        k("colliders[].mesh.keyframes", T::List, "", opt, "", kAny,
+          "rigid poses at increasing times (rotation about pivot, then translation); "
+          "translation linear and rotation slerped between them, held outside"),
+        k("colliders[].mesh.keyframes[]", T::Map, "", opt, "", kAny, "a rigid pose"),
+        k("colliders[].mesh.keyframes[].time", T::Number, "s", req, "", kAny, "when"),
+        k("colliders[].mesh.keyframes[].translation", T::Vec3, "m", opt, "[0, 0, 0]", kAny,
+          "displacement from the rest position"),
+        k("colliders[].mesh.keyframes[].rotation_axis", T::Vec3, "", opt, "[0, 0, 1]", kAny,
+          "axis of the rotation from rest, non-zero (normalised on load)"),
+        k("colliders[].mesh.keyframes[].rotation_degrees", T::Number, "deg", opt, "0", kAny,
+          "angle of the rotation from rest, right-handed about the axis"),
+        k("colliders[].mesh.pivot", T::Vec3, "m", opt, "[0, 0, 0]", kAny,
+          "centre of the keyframes' rotations (world, after scale and offset)"),
+    });
+    add(roughness("colliders[].mesh"));
     add({
         k("solver", T::Map, "", opt, "", kAny, "numerical parameters"),
         k("solver.transfer", T::Enum, "", opt, "apic", kAny, "particle/grid velocity transfer"),

@@ -6,6 +6,8 @@
 //   ClosestPoint c = sdf.closestPoint(x);                  // triangle, barycentrics, point
 //   FloatGrid::Ptr band = sdf.buildBand(*geometry.transform(), 3.0);          // full band
 //   FloatGrid::Ptr local = sdf.buildBand(*geometry.transform(), 3.0, &fluid); // near fluid
+//   Vec3fGrid::Ptr us;                                     // and the solid's velocity on it
+//   FloatGrid::Ptr moving = sdf.buildBand(xform, 3.0, &fluid, nullptr, &pointVelocity, &us);
 //
 // Distance: to the closest point of the mesh, found by a CGAL AABB tree over the
 // triangles (Epick kernel, distance queries accelerated by its k-d tree).
@@ -36,6 +38,15 @@
 // `where` (optional, same transform): only voxels of `where` dilated by
 // ceil(halfWidthVoxels) + 1 voxels are computed — the collider band near the fluid, not
 // over the whole mesh. Outside it the grid holds ±background.
+// Solid velocity (optional, DESIGN stage 1): given one velocity per mesh point (m/s),
+// `*velocity` becomes a Vec3fGrid on the same transform, background 0, active exactly on
+// φ's active voxels, holding Σ_k b_k·pointVelocity[corner_k] with b the barycentrics of
+// that voxel's closest point — the velocity of the surface point the voxel's φ measures
+// to, from the query φ already made (no extra queries; the cost is a few flops and the
+// grid's memory). With the mesh at t + dt and pointVelocity = (x(t + dt) − x(t))/dt
+// (forward differencing, ColliderMotion) the velocity interpolates linearly over each
+// triangle exactly as the points moved, so the boundary condition and the motion agree.
+// Give both pointers or neither (one alone is an error).
 #pragma once
 
 #include "capillary/geometry/triangle_mesh.h"
@@ -43,6 +54,7 @@
 #include <openvdb/openvdb.h>
 
 #include <memory>
+#include <vector>
 
 namespace capillary {
 
@@ -75,7 +87,9 @@ public:
 
     openvdb::FloatGrid::Ptr buildBand(const openvdb::math::Transform& transform, double halfWidthVoxels,
                                       const openvdb::MaskGrid* where = nullptr,
-                                      BandStats* stats = nullptr) const;
+                                      BandStats* stats = nullptr,
+                                      const std::vector<openvdb::Vec3d>* pointVelocity = nullptr,
+                                      openvdb::Vec3fGrid::Ptr* velocity = nullptr) const;
 
 private:
     struct Impl;

@@ -3,6 +3,8 @@
 #include <openvdb/tree/LeafManager.h>
 #include <tbb/parallel_for.h>
 
+#include <cmath>
+
 namespace capillary {
 
 double faceOpenFraction(const GridGeometry& g, const SolidSet& solids, const openvdb::Coord& c,
@@ -17,12 +19,14 @@ double faceOpenFraction(const GridGeometry& g, const SolidSet& solids, const ope
     if (pc < -h * std::sqrt(2.0)) return 0;
     const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
     const double s1[4] = {-1, 1, 1, -1}, s2[4] = {-1, -1, 1, 1};
+    const double tol = solidSurfaceTolerance(g.dx());
     double p[4];
     for (int k = 0; k < 4; ++k) {
         openvdb::Vec3d x = fc;
         x[a1] += s1[k] * h;
         x[a2] += s2[k] * h;
         p[k] = solids.phi(x);
+        if (std::abs(p[k]) < tol) p[k] = 0;  // on the surface: inside (the header says why)
     }
     return 1 - squareFractionInside(p[0], p[1], p[2], p[3]);
 }

@@ -7,6 +7,14 @@
 // the face is split into four triangles about its centre (centre value = mean of the
 // four corners) and each triangle's inside fraction is exact for φs linear on it.
 // Domain walls have w = 0.
+//
+// A corner with φs ≤ 0 counts as inside, and |φs| below solidSurfaceTolerance(dx) is
+// snapped to 0 first: a face lying in a solid's surface (an analytic box whose side is
+// on a grid plane) is then closed, whatever sign the roundoff of the corner positions
+// gives φs there (measured: ±1e-18 m made the x-faces on a tray's side walls fully open
+// on one row and 1/3 open on the next, so that the cells inside the walls — air to the
+// free surface — drained the puddle at 0.2 m/s in its first substep). A face that only
+// touches a solid along an edge or at a corner still has zero solid area.
 #pragma once
 
 #include "capillary/geometry/solid_set.h"
@@ -18,20 +26,26 @@
 
 namespace capillary {
 
-// Fraction of a triangle where a function linear on it, with vertex values a, b, c, is < 0.
+// |φs| below this (m) is treated as exactly on the solid surface (see above).
+inline double solidSurfaceTolerance(double dx) { return 1e-6 * dx; }
+
+// Fraction of a triangle where a function linear on it, with vertex values a, b, c, is
+// ≤ 0 (a triangle lying in the zero set counts as inside; one touching it along an edge
+// or at a vertex has zero inside area either way).
 inline double triangleFractionInside(double a, double b, double c) {
-    const int n = (a < 0) + (b < 0) + (c < 0);
+    const int n = (a <= 0) + (b <= 0) + (c <= 0);
     if (n == 0) return 0;
     if (n == 3) return 1;
-    // Rotate so that `a` is the odd one out (the only negative, or the only non-negative).
-    const bool oddNegative = n == 1;
-    if ((b < 0) == oddNegative) std::swap(a, b);
-    else if ((c < 0) == oddNegative) std::swap(a, c);
+    // Rotate so that `a` is the odd one out (the only inside vertex, or the only outside
+    // one); the denominators below are then strictly nonzero.
+    const bool oddInside = n == 1;
+    if ((b <= 0) == oddInside) std::swap(a, b);
+    else if ((c <= 0) == oddInside) std::swap(a, c);
     const double f = a * a / ((a - b) * (a - c));
-    return oddNegative ? f : 1 - f;
+    return oddInside ? f : 1 - f;
 }
 
-// Fraction of a square face where φ < 0, from its corner values in cyclic order.
+// Fraction of a square face where φ ≤ 0, from its corner values in cyclic order.
 inline double squareFractionInside(double p0, double p1, double p2, double p3) {
     const double m = 0.25 * (p0 + p1 + p2 + p3);
     return 0.25 * (triangleFractionInside(p0, p1, m) + triangleFractionInside(p1, p2, m) +

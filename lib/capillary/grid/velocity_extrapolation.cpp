@@ -1,5 +1,7 @@
 #include "capillary/grid/velocity_extrapolation.h"
 
+#include "capillary/geometry/solid_fractions.h"
+
 #include <openvdb/tree/LeafManager.h>
 
 namespace capillary {
@@ -121,7 +123,9 @@ void extrapolateVelocity(const GridGeometry& g, const SolidSet& solids,
                 }
                 if (w.getValue(c) > 0) continue;
                 const openvdb::Vec3d x = g.faceCenter(c, a);
-                if (solids.empty() || solids.phi(x) > 0) continue;
+                // A closed face lying in a solid's surface (|φs| at roundoff) is a solid
+                // face too, as geometry/solid_fractions.h closes it.
+                if (solids.empty() || solids.phi(x) > solidSurfaceTolerance(g.dx())) continue;
                 if (noSlip) {
                     it.setValue(float(solids.velocity(x)[a]));
                     continue;

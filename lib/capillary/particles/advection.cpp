@@ -4,6 +4,10 @@
 
 namespace capillary {
 
+namespace {
+constexpr int kPushOutPasses = 4;  // enough for the corner of three solids
+}  // namespace
+
 void advectParticles(const GridGeometry& g, const MacVelocity& u, const SolidSet& solids,
                      double dt, Particles& particles) {
     const double dx = g.dx(), eps = 0.05 * dx;
@@ -17,9 +21,12 @@ void advectParticles(const GridGeometry& g, const MacVelocity& u, const SolidSet
             const openvdb::Vec3d k2 = vel(x + 0.5 * dt * k1);
             const openvdb::Vec3d k3 = vel(x + 0.75 * dt * k2);
             x += dt * (2.0 * k1 + 3.0 * k2 + 4.0 * k3) / 9.0;
-            if (!solids.empty()) {
+            // Out of the solids along ∇φs; a particle in the concave corner where two
+            // colliders meet is pushed out of one into the other, hence a few passes.
+            for (int pass = 0; pass < kPushOutPasses && !solids.empty(); ++pass) {
                 const double phi = solids.phi(x);
-                if (phi < eps) x += (eps - phi) * solids.normal(x, 0.25 * dx);
+                if (phi >= eps) break;
+                x += (eps - phi) * solids.normal(x, 0.25 * dx);
             }
             for (int a = 0; a < 3; ++a) x[a] = std::min(std::max(x[a], lo[a] + eps), hi[a] - eps);
             particles.position[p] = openvdb::Vec3f(x);

@@ -4,7 +4,8 @@
 // Ralston's third-order Runge–Kutta in the (extrapolated) MAC velocity u:
 //   k1 = u(x),  k2 = u(x + ½dt k1),  k3 = u(x + ¾dt k2),  x ← x + dt (2k1 + 3k2 + 4k3)/9
 // A particle that ends inside a solid (φs < 0) is pushed out along ∇φs to
-// φs = ε (ε = 0.05 dx); one that ends outside the domain box is clamped back inside it
+// φs = ε (ε = 0.05 dx), repeated up to four times for corners where colliders meet (a
+// push out of one may end in the other); one that ends outside the domain box is clamped back inside it
 // by the same ε (the walls are solids too). Nothing is deleted here.
 #pragma once
 

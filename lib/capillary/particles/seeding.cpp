@@ -23,18 +23,43 @@ openvdb::Vec3d samplePointInCell(const openvdb::Coord& c, int i, int perCell, ui
 }
 
 namespace {
+// Is the box face (axis a, side 0 = min, 1 = max) backed by a collider: is every point
+// of a half-voxel lattice on it, moved half a voxel outward, inside a solid or outside
+// the domain?
+bool faceAgainstSolid(const GridGeometry& g, const SolidSet& solids, const Shape& s, int a,
+                      int side) {
+    if (solids.empty()) return false;
+    const int a1 = (a + 1) % 3, a2 = (a + 2) % 3;
+    const double dx = g.dx();
+    const int n1 = std::max(1, int(std::ceil((s.max[a1] - s.min[a1]) / (0.5 * dx))));
+    const int n2 = std::max(1, int(std::ceil((s.max[a2] - s.min[a2]) / (0.5 * dx))));
+    for (int i = 0; i <= n1; ++i)
+        for (int j = 0; j <= n2; ++j) {
+            openvdb::Vec3d x;
+            x[a] = side ? s.max[a] + 0.5 * dx : s.min[a] - 0.5 * dx;
+            x[a1] = s.min[a1] + (s.max[a1] - s.min[a1]) * i / n1;
+            x[a2] = s.min[a2] + (s.max[a2] - s.min[a2]) * j / n2;
+            if (g.wallDistance(x) < 0) continue;  // beyond a domain wall
+            if (solids.phi(x) > 0) return false;
+        }
+    return true;
+}
+
 // The body shrunk by `inset` (m) wherever its surface is a free surface; a box face on or
-// beyond a domain wall stays where it is (the fluid SDF meets walls exactly, mirrored).
-Shape insetShape(const GridGeometry& g, Shape s, double inset) {
+// beyond a domain wall, or backed by a collider, stays where it is (the fluid SDF meets
+// walls exactly, mirrored; insetting a face pressed against a collider left the cells
+// along it without particles, air pockets at p = 0 inside the water).
+Shape insetShape(const GridGeometry& g, const SolidSet& solids, Shape s, double inset) {
     if (s.kind == ShapeKind::Sphere) {
         s.radius = std::max(0.0, s.radius - inset);
         return s;
     }
     const openvdb::Vec3d lo = g.min(), hi = g.min() + g.dx() * g.cells().asVec3d();
     const double tol = 1e-9 * g.dx();
+    const Shape body = s;
     for (size_t a = 0; a < 3; ++a) {
-        if (s.min[a] > lo[a] + tol) s.min[a] += inset;
-        if (s.max[a] < hi[a] - tol) s.max[a] -= inset;
+        if (s.min[a] > lo[a] + tol && !faceAgainstSolid(g, solids, body, int(a), 0)) s.min[a] += inset;
+        if (s.max[a] < hi[a] - tol && !faceAgainstSolid(g, solids, body, int(a), 1)) s.max[a] -= inset;
     }
     return s;
 }
@@ -48,7 +73,7 @@ double seedingInset(double particleRadiusVoxels, int particlesPerCell, double dx
 void seedBodies(const GridGeometry& g, const std::vector<FluidBody>& bodies,
                 const SolidSet& solids, int perCell, double inset, Particles& particles) {
     std::vector<Shape> shapes;
-    for (const FluidBody& body : bodies) shapes.push_back(insetShape(g, body.shape, inset));
+    for (const FluidBody& body : bodies) shapes.push_back(insetShape(g, solids, body.shape, inset));
     // Overlapping bodies: a point belongs to the first body that contains it (every body
     // draws the same candidates in a cell, so overlaps would otherwise seed them twice).
     auto inEarlierBody = [&](size_t b, const openvdb::Vec3d& x) {

@@ -11,7 +11,7 @@
 // dx/∛particlesPerCell). Seeding the full body put the surface 0.73 voxel outside it at
 // r = 1 (a 2 mm drop at 8 voxels per radius became 2.18 mm, its Laplace pressure and
 // Rayleigh period 8% and 14% off); inset, the surface starts on the body's (measured:
-// within 0.05 voxel). Box faces on the domain walls are not inset.
+// within 0.05 voxel). Box faces on the domain walls or against a collider are not inset.
 //
 // Reseeding (after grid→particle): a cell whose centre lies at least `depth` inside the
 // fluid and that holds

@@ -1,5 +1,6 @@
 #include "capillary/sim/simulation.h"
 
+#include "capillary/geometry/analytic_shape.h"
 #include "capillary/geometry/solid_fractions.h"
 #include "capillary/grid/velocity_extrapolation.h"
 #include "capillary/levelset/curvature.h"
@@ -27,12 +28,17 @@ double gravityMagnitude(const Scene& s) {
 Simulation::Simulation(const Scene& scene)
     : scene_(scene),
       geometry_(scene.domain.min, scene.domain.max, scene.domain.dx),
-      solids_(scene.colliders) {
+      solids_(scene.colliders, geometry_) {
     // The band reaches ceil(cfl) + 3 voxels beyond the particles: they move at most cfl
     // voxels in a substep, the transfers reach one voxel, advection samples one more.
     bandLayers_ = int(std::ceil(scene.solver.cfl)) + 3;
     sdfParams_.radiusVoxels = scene.solver.particleRadius;
     sdfParams_.searchRadiusVoxels = scene.solver.particleSearchRadius;
+    // Mesh colliders exist on the grid only near fluid: build them around the bodies
+    // before the bodies are seeded outside them, at t = 0 (the velocity over the first
+    // thousandth of a frame).
+    const double dt0 = 1.0 / scene.time.fps;
+    if (solids_.hasMeshes()) solids_.moveTo(0.0, 1e-3 * dt0, *bodiesRegion());
     seedBodies(geometry_, scene.fluid.bodies, solids_, scene.solver.particlesPerCell,
                seedingInset(sdfParams_.radiusVoxels, scene.solver.particlesPerCell,
                             geometry_.dx()),
@@ -43,8 +49,7 @@ Simulation::Simulation(const Scene& scene)
     // does not depend on dt (p scales as 1/dt), so the frame length stands in for it.
     // No curvature yet: surface tension's σκ does not scale with dt and would kick the
     // fluid by dt0·∇(σκ)/ρ; it enters with the first substep.
-    const double dt0 = 1.0 / scene.time.fps;
-    updateColliders();
+    updateColliders(1e-3 * dt0);
     bins_.emplace(ParticleBins::build(geometry_, particles_));
     buildFluidSdf();
     particlesToGrid(/*dt=*/0.0);
@@ -55,7 +60,9 @@ Simulation::Simulation(const Scene& scene)
 
 TimeStep Simulation::nextTimeStep(double timeToFrame) const {
     StepLimits l;
-    l.maxSpeed = maxParticleSpeed();
+    // Moving colliders count: a solid may not cross more than cfl voxels per substep
+    // either, or it would pass through fluid it never saw.
+    l.maxSpeed = std::max(maxParticleSpeed(), solids_.maxSpeed(time_, time_ + timeToFrame));
     l.gravity = gravityMagnitude(scene_);
     l.dx = geometry_.dx();
     l.cfl = scene_.solver.cfl;
@@ -71,7 +78,7 @@ SubstepStats Simulation::substep(const TimeStep& ts) {
     SubstepStats stats;
     const double dt = ts.dt;
     StageTimes& t = stats.seconds;
-    { ScopedStage s(t, Stage::ColliderUpdate);      updateColliders(); }
+    { ScopedStage s(t, Stage::ColliderUpdate);      updateColliders(dt); }
     { ScopedStage s(t, Stage::AdvectParticles);     advectParticles(dt); }
     { ScopedStage s(t, Stage::FluidSdf);            buildFluidSdf(); }
     { ScopedStage s(t, Stage::Curvature);           computeCurvature(); }
@@ -96,10 +103,12 @@ SubstepStats Simulation::substep(const TimeStep& ts) {
     return stats;
 }
 
-// 1. Static analytic colliders do not move; what this stage rebuilds is the region the
-// substep works on (the band around the particles) and the solid face fractions on it.
-void Simulation::updateColliders() {
+// 1. The region the substep works on (the band around the particles), the mesh
+// colliders moved to t + dt within it (φs and the forward-differenced solid velocity),
+// and the solid face fractions on it.
+void Simulation::updateColliders(double dt) {
     buildBand();
+    if (solids_.hasMeshes()) solids_.moveTo(time_, time_ + dt, *band_);
     weights_ = computeFaceWeights(geometry_, solids_, *band_);
 }
 
@@ -231,6 +240,28 @@ void Simulation::buildBand() {
     band_->tree().clip(openvdb::CoordBBox(openvdb::Coord(0), n));
     // Every loop of the substep walks leaf voxels: no active tiles may hide cells.
     band_->tree().voxelizeActiveTiles();
+}
+
+// The cells of the fluid bodies' bounding boxes (clipped to the domain), dilated like
+// the band: where the first substep will work.
+openvdb::MaskGrid::Ptr Simulation::bodiesRegion() const {
+    auto region = openvdb::MaskGrid::create(false);
+    region->setTransform(geometry_.transform());
+    const openvdb::Coord n = geometry_.cells();
+    for (const FluidBody& b : scene_.fluid.bodies) {
+        const Shape& s = b.shape;
+        openvdb::Vec3d lo = toVec(s.min), hi = toVec(s.max);
+        if (s.kind == ShapeKind::Sphere)
+            lo = toVec(s.center) - openvdb::Vec3d(s.radius), hi = toVec(s.center) + openvdb::Vec3d(s.radius);
+        openvdb::Coord a = geometry_.cellOf(lo), c = geometry_.cellOf(hi);
+        a = openvdb::Coord::maxComponent(a, openvdb::Coord(0));
+        c = openvdb::Coord::minComponent(c, n.offsetBy(-1));
+        if (a[0] > c[0] || a[1] > c[1] || a[2] > c[2]) continue;
+        region->tree().denseFill(openvdb::CoordBBox(a, c), true, true);
+    }
+    openvdb::tools::dilateActiveValues(region->tree(), bandLayers_, openvdb::tools::NN_FACE_EDGE_VERTEX,
+                                       openvdb::tools::EXPAND_TILES);
+    return region;
 }
 
 double Simulation::fluidVolume() const {

@@ -79,7 +79,7 @@ public:
 
 private:
     // The stages, in order.
-    void updateColliders();
+    void updateColliders(double dt);
     void advectParticles(double dt);
     void buildFluidSdf();
     void computeCurvature();
@@ -90,6 +90,7 @@ private:
     void gridToParticles(SubstepStats& stats);
 
     void buildBand();
+    openvdb::MaskGrid::Ptr bodiesRegion() const;
 
     Scene scene_;
     GridGeometry geometry_;
