@@ -2,13 +2,15 @@
 // directory, and an independent inside test (ray parity) to check signs against.
 #pragma once
 
+#include "capillary/core/error.h"
+
 #include <gtest/gtest.h>
 #include <openvdb/openvdb.h>
 
 #include <array>
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -132,6 +134,19 @@ inline bool insideByParity(const Vec3d& x, const Vec3d& dir, const std::vector<V
         if (e2.dot(q) / det > 0) ++crossings;
     }
     return crossings % 2 == 1;
+}
+
+// The message of the capillary::Error `f` throws ("" and a test failure if it does not).
+template <class F>
+std::string errorOf(F&& f) {
+    try {
+        f();
+    } catch (const capillary::Error& e) {
+        std::printf("  message: %s\n", e.what());
+        return e.what();
+    }
+    ADD_FAILURE() << "no capillary::Error thrown";
+    return "";
 }
 
 }  // namespace meshtest

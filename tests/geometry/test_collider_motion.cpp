@@ -43,17 +43,7 @@ namespace {
 
 const std::string kName = "colliders[0].mesh";
 
-template <class F>
-std::string errorOf(F&& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        std::printf("  message: %s\n", e.what());
-        return e.what();
-    }
-    ADD_FAILURE() << "no capillary::Error thrown";
-    return "";
-}
+using meshtest::errorOf;
 
 #define EXPECT_HAS(msg, part) EXPECT_NE((msg).find(part), std::string::npos) << "missing \"" << (part) << "\""
 

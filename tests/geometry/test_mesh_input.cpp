@@ -15,18 +15,7 @@ using meshtest::Vec3d;
 
 namespace {
 
-// The message of the Error `f` throws ("" and a test failure if it does not throw).
-template <class F>
-std::string errorOf(F&& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        std::printf("  message: %s\n", e.what());
-        return e.what();
-    }
-    ADD_FAILURE() << "no capillary::Error thrown";
-    return "";
-}
+using meshtest::errorOf;
 
 const std::vector<Vec3d> kTetra{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
 const std::vector<meshtest::Tri> kTetraFaces{{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
