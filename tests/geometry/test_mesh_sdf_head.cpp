@@ -114,3 +114,29 @@ TEST(MeshSdfHead, SignMatchesRayParityAndNoJumpsAwayFromTheRim) {
                 worst / dx, (long long)farJumps);
     EXPECT_EQ(farJumps, 0);
 }
+
+// A fluid-local band around a drop above the crown (the crown at y = 17.36·scale =
+// 239.6 mm): the region (the drop's box dilated as the simulation does) reaches the
+// crown, so a few leaves near the mesh are computed and the rest of the region lies
+// beyond the band. Every voxel 5 mm or more above the crown must read outside (φ > 0).
+// Before every region leaf was computed, signedFloodFill gave those far tiles the sign
+// of a neighbouring leaf, and the drop read as inside the head (seeding kept 438 of its
+// 2 584 particles).
+TEST(MeshSdfHead, FluidLocalRegionFarFromTheMeshHasTheOutsideSign) {
+    const double scale = 0.0138, dx = 1e-3;
+    capillary::MeshSdf sdf(capillary::loadTriangleMesh(meshtest::meshPath("head.off"), scale));
+    auto xform = openvdb::math::Transform::createLinearTransform(dx);
+    auto where = openvdb::MaskGrid::create(false);
+    where->setTransform(xform);
+    where->tree().denseFill(openvdb::CoordBBox({-9, 243, -9}, {9, 261, 9}), true, false);
+    auto phi = sdf.buildBand(*xform, 3.0, where.get());
+    auto acc = phi->getConstAccessor();
+    int64_t inside = 0, total = 0;
+    for (auto it = where->cbeginValueOn(); it; ++it) {
+        if (it.getCoord()[1] < 245) continue;
+        ++total;
+        inside += acc.getValue(it.getCoord()) <= 0;
+    }
+    std::printf("%lld voxels 5-21 mm above the crown: %lld read inside\n", (long long)total, (long long)inside);
+    EXPECT_EQ(inside, 0);
+}

@@ -266,6 +266,14 @@ openvdb::FloatGrid::Ptr MeshSdf::buildBand(const openvdb::math::Transform& trans
             }
             tree.touchLeaf(o);
         }
+        // Fluid-locally, every leaf of the region is computed, also those no triangle is
+        // near (one query each, by the leaf-skip below): their sign must come from the
+        // mesh. Left to signedFloodFill, a partial band's far tiles took the sign of
+        // whatever leaf preceded them (measured: a drop above head.off's crown read as
+        // inside the head, and seeding kept 438 of its 2 584 particles).
+        if (region)
+            for (auto it = region->cbeginLeaf(); it; ++it)
+                if (!it->isEmpty()) tree.touchLeaf(it->origin());
     }
 
     // 3. Fill the leaves in parallel.

@@ -37,7 +37,10 @@
 // across the plane of the rim faces), so the band stops there: they stay inactive.
 // `where` (optional, same transform): only voxels of `where` dilated by
 // ceil(halfWidthVoxels) + 1 voxels are computed — the collider band near the fluid, not
-// over the whole mesh. Outside it the grid holds ±background.
+// over the whole mesh; every leaf of that region is computed (far from the mesh with
+// one query for its sign), so signs hold throughout it. Outside it the grid holds
+// ±background with signs from signedFloodFill, which a partial band cannot be trusted
+// for.
 // Solid velocity (optional, DESIGN stage 1): given one velocity per mesh point (m/s),
 // `*velocity` becomes a Vec3fGrid on the same transform, background 0, active exactly on
 // φ's active voxels, holding Σ_k b_k·pointVelocity[corner_k] with b the barycentrics of
