@@ -1,11 +1,16 @@
-// drivers/bench_common.h — what the solver benchmarks share: their scene and their clocks.
+// drivers/bench_common.h — what the solver benchmarks share: their scene, its simulation
+// state, and their clocks.
 #pragma once
+
+#include "capillary/core/scene.h"
+#include "capillary/sim/simulation.h"
 
 #include <fmt/format.h>
 #include <sys/resource.h>
 
 #include <chrono>
 #include <ctime>
+#include <memory>
 #include <string>
 
 namespace capillary::bench {
@@ -40,6 +45,17 @@ inline double threadCpuSeconds() {
 
 inline double since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The simulation state of sceneYaml(n) (particles, φf, band, weights, fluid cells) that
+// a benchmark solves on; its build time and size go to stderr.
+inline std::unique_ptr<const Simulation> buildSimulation(int n) {
+    const Scene scene = loadSceneFromString(sceneYaml(n), fmt::format("<bench {}^3>", n));
+    const auto t0 = std::chrono::steady_clock::now();
+    auto sim = std::make_unique<const Simulation>(scene);
+    fmt::print(stderr, "N={}: Simulation built in {:.1f} s: {} particles, {} fluid cells, peak RSS {:.2f} GiB\n",
+               n, since(t0), sim->particles().size(), sim->fluidCells().size(), peakRssGiB());
+    return sim;
 }
 
 }  // namespace capillary::bench

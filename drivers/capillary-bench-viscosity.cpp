@@ -83,7 +83,7 @@ const std::map<std::string, Options> kMethods = {
 };
 
 using capillary::bench::peakRssGiB;
-using capillary::bench::sceneYaml;
+using capillary::bench::buildSimulation;
 using capillary::bench::since;
 using capillary::bench::threadCpuSeconds;
 
@@ -173,17 +173,13 @@ int main(int argc, char** argv) {
 
         for (const int n : sizes) {
             // 2. The scene and the simulation state (particles, φf, band, weights, index).
-            const capillary::Scene scene = capillary::loadSceneFromString(
-                sceneYaml(n), fmt::format("<bench {}^3>", n));
+            const auto simulation = buildSimulation(n);
+            const capillary::Simulation& sim = *simulation;
             auto t0 = std::chrono::steady_clock::now();
-            const capillary::Simulation sim(scene);
-            fmt::print(stderr, "N={}: Simulation built in {:.1f} s: {} particles, {} fluid cells, "
-                               "peak RSS {:.2f} GiB\n",
-                       n, since(t0), sim.particles().size(), sim.fluidCells().size(), peakRssGiB());
 
             // 3. u* = u + g dt (on v, as particlesToGrid does); every solve gets a copy.
             capillary::MacVelocity ustar = sim.velocity().deepCopy();
-            const float dv = float(scene.gravity[1] * dt);
+            const float dv = float(sim.scene().gravity[1] * dt);
             openvdb::tree::LeafManager<openvdb::FloatTree> leaves(ustar.comp[1]->tree());
             leaves.foreach([dv](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
                 for (auto it = leaf.beginValueOn(); it; ++it) it.setValue(it.getValue() + dv);
