@@ -292,8 +292,10 @@ YAML::Node Loader::resolveMap(const YAML::Node& in, const Loc& at, const std::st
                                     key->unit.empty() ? "" : " in " + key->unit, key->help));
             if (!key->def.empty()) value = YAML::Load(key->def);
             // An optional map with required keys of its own (a mesh's sequence) is a
-            // feature switched on by giving it: absent, it stays absent.
+            // feature switched on by giving it: absent, it stays absent. So is an
+            // optional value without a default (a collider's contact angle).
             if (key->type == Type::Map && hasRequiredChild(key->path)) continue;
+            if (key->type != Type::Map && key->type != Type::List && key->def.empty()) continue;
         }
         locs_[c.path] = c;
         out[key->name()] = resolveValue(*key, value, c);
@@ -462,6 +464,10 @@ Scene Loader::read(const YAML::Node& r) const {
     s.fluid.curvature.smoothingIterations = integer(r["fluid"]["curvature"]["smoothing_iterations"]);
     s.fluid.curvature.limit = number(r["fluid"]["curvature"]["limit"]);
     s.fluid.curvature.averagingRadius = integer(r["fluid"]["curvature"]["averaging_radius"]);
+    const YAML::Node ce = r["fluid"]["contact_extrapolation"];
+    s.fluid.contactExtrapolation.depthVoxels = number(ce["depth"]);
+    s.fluid.contactExtrapolation.smoothingIterations = integer(ce["smoothing_iterations"]);
+    s.fluid.contactExtrapolation.smoothingBandVoxels = number(ce["smoothing_band"]);
     for (const YAML::Node& e : r["fluid"]["bodies"]) {
         const auto kv = *e.begin();
         FluidBody b;
@@ -469,6 +475,17 @@ Scene Loader::read(const YAML::Node& r) const {
         b.velocity = vec3(kv.second["velocity"]);
         b.angularVelocity = vec3(kv.second["angular_velocity"]);
         s.fluid.bodies.push_back(b);
+    }
+    for (const YAML::Node& e : r["fluid"]["emitters"]) {
+        const auto kv = *e.begin();
+        FluidEmitter m;
+        m.name = fmt::format("fluid.emitters[{}].{}", s.fluid.emitters.size(), kv.first.Scalar());
+        m.shape = shape(kv.first.Scalar(), kv.second);
+        m.velocity = vec3(kv.second["velocity"]);
+        m.start = number(kv.second["start"]);
+        m.end = number(kv.second["end"]);
+        m.rate = number(kv.second["rate"]);
+        s.fluid.emitters.push_back(m);
     }
     for (const YAML::Node& e : r["colliders"]) {
         const auto kv = *e.begin();
@@ -478,6 +495,8 @@ Scene Loader::read(const YAML::Node& r) const {
         if (kv.first.Scalar() == "mesh") c.isMesh = true, c.mesh = meshSource(kv.second, source_);
         c.roughness.viscosityMultiplier = number(kv.second["roughness"]["viscosity_multiplier"]);
         c.roughness.bandVoxels = number(kv.second["roughness"]["band_voxels"]);
+        if (kv.second["contact_angle"].IsDefined())
+            c.contactAngleDegrees = number(kv.second["contact_angle"]);
         s.colliders.push_back(c);
     }
     const YAML::Node v = r["solver"];
@@ -570,6 +589,15 @@ void Loader::check(Scene& s) const {
             fail(loc(path), fmt::format("the fluid body lies entirely outside the domain {} .. {}",
                                         str(s.domain.min), str(s.domain.max)));
     }
+    for (const FluidEmitter& m : s.fluid.emitters) {
+        if (m.shape.kind == ShapeKind::Box) checkBox(m.name, m.shape.min, m.shape.max, "");
+        if (m.end < m.start)
+            fail(blame(loc(m.name + ".end"), loc(m.name + ".start")),
+                 fmt::format("expected end >= start, found end {} < start {}", m.end, m.start));
+        if (volumeInside(m.shape, s.domain.min, s.domain.max) <= 0)
+            fail(loc(m.name), fmt::format("the emitter lies entirely outside the domain {} .. {}",
+                                          str(s.domain.min), str(s.domain.max)));
+    }
     for (Collider& c : s.colliders) {
         if (c.isMesh) {
             checkMeshSource(c);
@@ -605,6 +633,8 @@ void Loader::check(Scene& s) const {
     double fluidCells = 0;
     for (const FluidBody& b : s.fluid.bodies)
         fluidCells += volumeInside(b.shape, s.domain.min, s.domain.max) / (dx * dx * dx);
+    for (const FluidEmitter& m : s.fluid.emitters)  // what they add by time.end
+        fluidCells += m.rate * std::max(0.0, std::min(m.end, s.time.end) - m.start) / (dx * dx * dx);
     const double bytes = fluidCells * (v.particlesPerCell * 72.0 + 400.0);
     const double physical = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
     if (physical > 0 && bytes > 0.8 * physical)

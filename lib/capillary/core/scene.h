@@ -22,11 +22,19 @@
 //     curvature: {smoothing_iterations: = 0 (mean-filter passes over φf before κ),
 //                 limit: 1/dx = 2      (|κ| ≤ limit/dx, see levelset/curvature.h),
 //                 averaging_radius: cells = 0 (κ averaged over the surface within it)}
+//     contact_extrapolation: {depth: cells = 4, smoothing_iterations: = 0,
+//                 smoothing_band: cells = 2}   (stage 4, levelset/contact_angle.h)
 //     bodies:                       # a list; each element has exactly one shape key
 //       - box:    {min: [..] m, max: [..] m, velocity: [..] m/s = [0,0,0],
 //                  angular_velocity: [..] rad/s = [0,0,0]}
 //       - sphere: {center: [..] m, radius: m, velocity: [..] m/s = [0,0,0],
 //                  angular_velocity: [..] rad/s = [0,0,0]}
+//     emitters:                     # a list; each element has exactly one shape key
+//       - box:    {min: [..] m, max: [..] m, velocity: [..] m/s = [0,0,0],
+//                  start: s = 0, end: s = 1e9 (effectively never), rate: m^3/s (required)}
+//       - sphere: {center: [..] m, radius: m, velocity, start, end, rate (as for box)}
+//       (between start and end, rate m^3/s of liquid appears as particles inside the
+//       shape, outside colliders, moving at velocity; particles/emitters.h)
 //   colliders:                      # a list; each element has exactly one shape key
 //     - box:        {min: [..] m, max: [..] m}
 //     - sphere:     {center: [..] m, radius: m}
@@ -40,6 +48,7 @@
 //                    pivot: [..] m = [0,0,0]}   (sequence or keyframes, not both)
 //       each shape may add roughness: {viscosity_multiplier: = 1, band_voxels: cells = 1}
 //       (μ × multiplier within the band of the surface: the talk's 10× in one voxel)
+//       and contact_angle: deg in [0, 90] (absent: no extrapolation into this solid)
 //   solver:
 //     transfer: apic | flip = apic
 //     flip_ratio: [0,1] = 0.95        (FLIP/PIC blend; only with transfer: flip)
@@ -63,6 +72,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -86,6 +96,17 @@ struct FluidBody {
     Shape shape;                       // Box or Sphere
     Vec3d velocity{0, 0, 0};           // m/s, initial
     Vec3d angularVelocity{0, 0, 0};    // rad/s about the body's centre, initial
+};
+
+// A source of liquid (particles/emitters.h): between `start` and `end` it adds `rate`
+// m³/s of liquid as particles inside its shape, moving at `velocity`.
+struct FluidEmitter {
+    std::string name;                  // "fluid.emitters[i].<shape>" for messages
+    Shape shape;                       // Box or Sphere
+    Vec3d velocity{0, 0, 0};           // m/s of the emitted particles
+    double start = 0;                  // s
+    double end = 1e9;                  // s (the default: effectively never)
+    double rate = 0;                   // m³/s, > 0
 };
 
 // A rigid pose of a mesh collider at a time: rotation about the collider's pivot, then
@@ -121,6 +142,9 @@ struct Collider {
     MeshSource mesh;
     // μ × viscosityMultiplier within bandVoxels·dx of the surface (and inside it).
     struct Roughness { double viscosityMultiplier = 1; double bandVoxels = 1; } roughness;
+    // Static contact angle through the liquid, 0–90°; absent: φf is not extrapolated into
+    // this collider (the talk's hydrophobic 180° look).
+    std::optional<double> contactAngleDegrees;
 };
 
 enum class Transfer { Apic, Flip };
@@ -144,7 +168,14 @@ struct Scene {
             double limit = 2.0;             // |κ| ≤ limit / dx
             int averagingRadius = 0;        // voxels, κ averaged over the nearby surface
         } curvature;
+        // DESIGN stage 4 (levelset/contact_angle.h), for colliders with a contact angle.
+        struct ContactExtrapolation {
+            double depthVoxels = 4;         // Algorithm 1 where φs ≤ 0 and φf < depth·dx
+            int smoothingIterations = 0;    // Gaussian passes near the solid surface
+            double smoothingBandVoxels = 2; // ... within this distance of it
+        } contactExtrapolation;
         std::vector<FluidBody> bodies;
+        std::vector<FluidEmitter> emitters;
     } fluid;
     std::vector<Collider> colliders;
     struct Solver {

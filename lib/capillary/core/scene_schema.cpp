@@ -50,6 +50,15 @@ std::vector<Key> declare() {
               "width of the band outside the collider surface, in voxels (inside counts too)"),
         };
     };
+    // The wetting of a collider (DESIGN stage 4, levelset/contact_angle.h).
+    auto wetting = [&](const std::string& shape) {
+        return std::vector<Key>{
+            k(shape + ".contact_angle", T::Number, "deg", opt, "", Range{0, 90},
+              "static contact angle of water on this collider, through the liquid (0 wets "
+              "fully, 90 neutral); absent: no extrapolation into the solid, which reads "
+              "as strongly hydrophobic (the talk's Fig. 2a)"),
+        };
+    };
     std::vector<Key> v = {
         k("domain", T::Map, "", req, "", kAny, "the simulation box, a grid of cubic cells"),
         k("domain.min", T::Vec3, "m", req, "", kAny, "lower corner of the domain"),
@@ -76,6 +85,16 @@ std::vector<Key> declare() {
           "curvature averaged over the surface within this many voxels (0 = off)"),
         k("fluid.curvature.limit", T::Number, "1/cells", opt, "2", kPositive,
           "|curvature| is clamped to limit/dx (2: a sphere one voxel in radius)"),
+        k("fluid.contact_extrapolation", T::Map, "", opt, "", kAny,
+          "how the fluid SDF is continued into colliders that have a contact_angle "
+          "(the talk's Algorithm 1)"),
+        k("fluid.contact_extrapolation.depth", T::Number, "cells", opt, "4", kPositive,
+          "extrapolate into solid voxels whose fluid distance is below depth*dx (the talk: 4)"),
+        k("fluid.contact_extrapolation.smoothing_iterations", T::Integer, "", opt, "0",
+          kNonNegative, "Gaussian passes over the extrapolated SDF inside the solid near its "
+          "surface (the talk: 1; measured to bias sessile drops hydrophobic, so 0)"),
+        k("fluid.contact_extrapolation.smoothing_band", T::Number, "cells", opt, "2",
+          kNonNegative, "the smoothing acts within this many voxels of the solid surface"),
         k("fluid.bodies", T::List, "", opt, "", kAny,
           "initial fluid regions; each element has one shape key: box | sphere"),
         k("fluid.bodies[].box", T::Map, "", opt, "", kAny, "an axis-aligned box of liquid"),
@@ -91,6 +110,36 @@ std::vector<Key> declare() {
         k("fluid.bodies[].sphere.radius", T::Number, "m", req, "", kPositive, "radius"),
     });
     add(motion("fluid.bodies[].sphere"));
+    // What an emitter does, the same for every emitter shape (particles/emitters.h).
+    auto emission = [&](const std::string& shape) {
+        return std::vector<Key>{
+            k(shape + ".velocity", T::Vec3, "m/s", opt, "[0, 0, 0]", kAny,
+              "velocity of the emitted liquid"),
+            k(shape + ".start", T::Number, "s", opt, "0", kNonNegative,
+              "time the emission starts"),
+            k(shape + ".end", T::Number, "s", opt, "1e9", kNonNegative,
+              "time the emission stops (>= start; the default 1e9 is effectively never)"),
+            k(shape + ".rate", T::Number, "m^3/s", req, "", kPositive,
+              "volume of liquid added per second while emitting"),
+        };
+    };
+    add({
+        k("fluid.emitters", T::List, "", opt, "", kAny,
+          "sources of liquid between their start and end times (particles/emitters.h); "
+          "each element has one shape key: box | sphere"),
+        k("fluid.emitters[].box", T::Map, "", opt, "", kAny,
+          "emits inside an axis-aligned box"),
+        k("fluid.emitters[].box.min", T::Vec3, "m", req, "", kAny, "lower corner"),
+        k("fluid.emitters[].box.max", T::Vec3, "m", req, "", kAny,
+          "upper corner; > min on each axis"),
+    });
+    add(emission("fluid.emitters[].box"));
+    add({
+        k("fluid.emitters[].sphere", T::Map, "", opt, "", kAny, "emits inside a ball"),
+        k("fluid.emitters[].sphere.center", T::Vec3, "m", req, "", kAny, "centre"),
+        k("fluid.emitters[].sphere.radius", T::Number, "m", req, "", kPositive, "radius"),
+    });
+    add(emission("fluid.emitters[].sphere"));
     add({
         k("colliders", T::List, "", opt, "", kAny,
           "solids; each element has one shape key: box | sphere | half_space | mesh"),
@@ -99,12 +148,14 @@ std::vector<Key> declare() {
         k("colliders[].box.max", T::Vec3, "m", req, "", kAny, "upper corner; > min on each axis"),
     });
     add(roughness("colliders[].box"));
+    add(wetting("colliders[].box"));
     add({
         k("colliders[].sphere", T::Map, "", opt, "", kAny, "a solid ball"),
         k("colliders[].sphere.center", T::Vec3, "m", req, "", kAny, "centre"),
         k("colliders[].sphere.radius", T::Number, "m", req, "", kPositive, "radius"),
     });
     add(roughness("colliders[].sphere"));
+    add(wetting("colliders[].sphere"));
     add({
         k("colliders[].half_space", T::Map, "", opt, "", kAny,
           "solid on the side the normal points away from"),
@@ -113,6 +164,7 @@ std::vector<Key> declare() {
           "plane normal pointing into the air, non-zero (normalised on load)"),
     });
     add(roughness("colliders[].half_space"));
+    add(wetting("colliders[].half_space"));
     add({
         k("colliders[].mesh", T::Map, "", opt, "", kAny,
           "a triangle-mesh solid (OFF, OBJ, PLY, STL), static, a numbered sequence, or moved "
@@ -149,6 +201,7 @@ std::vector<Key> declare() {
           "centre of the keyframes' rotations (world, after scale and offset)"),
     });
     add(roughness("colliders[].mesh"));
+    add(wetting("colliders[].mesh"));
     add({
         k("solver", T::Map, "", opt, "", kAny, "numerical parameters"),
         k("solver.transfer", T::Enum, "", opt, "apic", kAny, "particle/grid velocity transfer"),

@@ -166,6 +166,17 @@ double SolidSet::maxRoughnessMultiplier() const {
     return m;
 }
 
+double SolidSet::contactAngle(const openvdb::Vec3d& x) const {
+    const Solid* s = nearest(x, nullptr);
+    if (!s || !s->collider.contactAngleDegrees) return std::numeric_limits<double>::quiet_NaN();
+    return *s->collider.contactAngleDegrees * M_PI / 180.0;
+}
+
+bool SolidSet::hasContactAngles() const {
+    return std::any_of(solids_.begin(), solids_.end(),
+                       [](const auto& s) { return s->collider.contactAngleDegrees.has_value(); });
+}
+
 openvdb::FloatGrid::ConstPtr SolidSet::meshPhi(size_t collider) const { return solids_.at(collider)->phi; }
 openvdb::Vec3fGrid::ConstPtr SolidSet::meshVelocity(size_t collider) const {
     return solids_.at(collider)->velocity;

@@ -61,6 +61,10 @@ public:
     // holds x; 1 where no band does.
     double roughnessMultiplier(const openvdb::Vec3d& x, double dx) const;
     double maxRoughnessMultiplier() const;
+    // The contact angle (radians) of the collider nearest x (smallest φ), NaN when that
+    // collider has none; and whether any collider has one.
+    double contactAngle(const openvdb::Vec3d& x) const;
+    bool hasContactAngles() const;
 
     // A mesh collider's current band (for output and tests); null for analytic ones.
     openvdb::FloatGrid::ConstPtr meshPhi(size_t collider) const;

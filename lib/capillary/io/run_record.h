@@ -2,7 +2,8 @@
 //
 // stats.csv columns: step,time,dt,dt_limit,particles,fluid_cells,volume,kinetic_energy,
 //   max_speed,pressure_iterations,pressure_residual,viscosity_iterations,reseed_added,
-//   reseed_removed, then one column per stage: seconds_<stage>.
+//   reseed_removed, emitted (particles added by fluid.emitters), then one column per
+//   stage: seconds_<stage>.
 // run.json: {"capillary": version, "scene": <resolved scene as YAML text>, "scene_file",
 //   "petsc_options": [...], "versions": {petsc, openvdb, ...}, "ranks", "threads",
 //   "totals": {"wall_seconds", "substeps", "frames", "stage_seconds": {...}}}.

@@ -39,7 +39,7 @@ openvdb::points::PointDataGrid::Ptr makePointDataGrid(const GridGeometry& g,
 }
 
 openvdb::FloatGrid::Ptr buildFluidSdf(const GridGeometry& g, const Particles& particles,
-                                      const FluidSdfParams& params) {
+                                      const FluidSdfParams& params, const SolidSet* wettable) {
     using namespace openvdb;
     const double dx = g.dx();
     if (particles.size() == 0) {
@@ -65,6 +65,17 @@ openvdb::FloatGrid::Ptr buildFluidSdf(const GridGeometry& g, const Particles& pa
                 else m[a] = float(near[a] < 0 ? 2 * lo[a] - x[a] : 2 * hi[a] - x[a]);
             }
             if (ok) mirrored.position.push_back(m);
+        }
+    }
+    // Mirror images across the colliders that have a contact angle (see the header).
+    if (wettable) {
+        const size_t n = mirrored.position.size();
+        for (size_t i = 0; i < n; ++i) {
+            const openvdb::Vec3d x(mirrored.position[i]);
+            const double phiS = wettable->phi(x);
+            if (phiS >= reach || phiS < 0 || std::isnan(wettable->contactAngle(x))) continue;
+            const openvdb::Vec3d m = x - 2 * phiS * wettable->normal(x, 0.5 * dx);
+            mirrored.position.push_back(openvdb::Vec3f(m));
         }
     }
     auto points = makePointDataGrid(g, mirrored, /*withVelocity=*/false);

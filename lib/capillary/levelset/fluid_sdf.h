@@ -12,10 +12,18 @@
 // by every combination), so the surface meets a wall at 90° instead of curling away from
 // it where no particles are beyond. Without this a resting pool's surface sags at the
 // walls and drives a steady flow towards them (measured: 0.1 m/s at the corners).
+// Colliders with a contact angle (`wettable`, may be null): particles within R of such
+// a solid are mirrored across its surface (x − 2 φs ∇φs) the same way, so that the
+// surface meets the wall at 90° before the contact-angle stage (contact_angle.h) bends
+// it to θ. Without it the averaged-sphere surface rounds off at the wall (no particles
+// beyond it) and the rounded foot reads as a hydrophobic angle: measured, a θ = 90°
+// hemisphere (10 voxels per radius) receded to 130° within 5 ms. Colliders without a
+// contact angle are not mirrored (the talk's hydrophobic default).
 // The result is a level set (GRID_LEVEL_SET, negative inside, world units) whose narrow
 // band is `halfWidth` voxels on each side; farther inside, values are −background.
 #pragma once
 
+#include "capillary/geometry/solid_set.h"
 #include "capillary/grid/grid_geometry.h"
 #include "capillary/particles/particles.h"
 
@@ -30,7 +38,8 @@ struct FluidSdfParams {
 };
 
 openvdb::FloatGrid::Ptr buildFluidSdf(const GridGeometry& g, const Particles& particles,
-                                      const FluidSdfParams& params);
+                                      const FluidSdfParams& params,
+                                      const SolidSet* wettable = nullptr);
 
 // Points grid holding the particles' positions (and velocity as attribute "v" when
 // `withVelocity`), on the simulation transform: used for rasterization and output.

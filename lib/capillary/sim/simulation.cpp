@@ -3,6 +3,7 @@
 #include "capillary/geometry/analytic_shape.h"
 #include "capillary/geometry/solid_fractions.h"
 #include "capillary/grid/velocity_extrapolation.h"
+#include "capillary/levelset/contact_angle.h"
 #include "capillary/levelset/curvature.h"
 #include "capillary/particles/advection.h"
 #include "capillary/particles/particle_density.h"
@@ -28,7 +29,8 @@ double gravityMagnitude(const Scene& s) {
 Simulation::Simulation(const Scene& scene)
     : scene_(scene),
       geometry_(scene.domain.min, scene.domain.max, scene.domain.dx),
-      solids_(scene.colliders, geometry_) {
+      solids_(scene.colliders, geometry_),
+      emitters_(scene.fluid.emitters, geometry_, scene.solver.particlesPerCell) {
     // The band reaches ceil(cfl) + 3 voxels beyond the particles: they move at most cfl
     // voxels in a substep, the transfers reach one voxel, advection samples one more.
     bandLayers_ = int(std::ceil(scene.solver.cfl)) + 3;
@@ -52,6 +54,7 @@ Simulation::Simulation(const Scene& scene)
     updateColliders(1e-3 * dt0);
     bins_.emplace(ParticleBins::build(geometry_, particles_));
     buildFluidSdf();
+    extrapolateContactAngle();
     particlesToGrid(/*dt=*/0.0);
     SubstepStats unused;
     solvePressure(dt0, unused);
@@ -81,12 +84,13 @@ SubstepStats Simulation::substep(const TimeStep& ts) {
     { ScopedStage s(t, Stage::ColliderUpdate);      updateColliders(dt); }
     { ScopedStage s(t, Stage::AdvectParticles);     advectParticles(dt); }
     { ScopedStage s(t, Stage::FluidSdf);            buildFluidSdf(); }
+    { ScopedStage s(t, Stage::ContactAngle);        extrapolateContactAngle(); }
     { ScopedStage s(t, Stage::Curvature);           computeCurvature(); }
     { ScopedStage s(t, Stage::ParticlesToGrid);     particlesToGrid(dt); }
     { ScopedStage s(t, Stage::Viscosity);           solveViscosity(dt, stats); }
     { ScopedStage s(t, Stage::Pressure);            solvePressure(dt, stats); }
     { ScopedStage s(t, Stage::ExtrapolateVelocity); extrapolateVelocity(); }
-    { ScopedStage s(t, Stage::GridToParticles);     gridToParticles(stats); }
+    { ScopedStage s(t, Stage::GridToParticles);     gridToParticles(dt, stats); }
 
     time_ += dt;
     lastDt_ = dt;
@@ -119,16 +123,32 @@ void Simulation::advectParticles(double dt) {
 }
 
 // 3. Fluid SDF from the particles.
-void Simulation::buildFluidSdf() { phi_ = capillary::buildFluidSdf(geometry_, particles_, sdfParams_); }
+void Simulation::buildFluidSdf() {
+    phi_ = capillary::buildFluidSdf(geometry_, particles_, sdfParams_,
+                                    solids_.hasContactAngles() ? &solids_ : nullptr);
+}
 
-// 5. Curvature of φf for the surface-tension boundary value (skipped without σ).
+// 4. φf continued into the solids at their contact angles (skipped when none has one).
+void Simulation::extrapolateContactAngle() {
+    if (!solids_.hasContactAngles()) {
+        phiWetted_ = phi_;
+        return;
+    }
+    ContactAngleParams p;
+    p.depthVoxels = scene_.fluid.contactExtrapolation.depthVoxels;
+    p.smoothingIterations = scene_.fluid.contactExtrapolation.smoothingIterations;
+    p.smoothingBandVoxels = scene_.fluid.contactExtrapolation.smoothingBandVoxels;
+    phiWetted_ = capillary::extrapolateContactAngle(geometry_, *phi_, solids_, *band_, p);
+}
+
+// 5. Curvature of the wetted φf for the surface-tension boundary value (skipped without σ).
 void Simulation::computeCurvature() {
     if (scene_.fluid.surfaceTension <= 0) return;
     CurvatureParams p;
     p.smoothingIterations = scene_.fluid.curvature.smoothingIterations;
     p.limit = scene_.fluid.curvature.limit;
     p.averagingRadius = scene_.fluid.curvature.averagingRadius;
-    kappa_ = capillary::computeCurvature(geometry_, *phi_, p);
+    kappa_ = capillary::computeCurvature(geometry_, *phiWetted_, p);
 }
 
 // 6. Particle→grid transfer (faces no particle reaches filled from their neighbours),
@@ -159,7 +179,7 @@ void Simulation::solveViscosity(double dt, SubstepStats& stats) {
 ViscosityInputs Simulation::viscosityInputs(double dt) const {
     ViscosityInputs in;
     in.geometry = &geometry_;
-    in.phi = phi_.get();
+    in.phi = phiWetted_.get();
     in.solids = &solids_;
     in.band = band_.get();
     in.density = scene_.fluid.density;
@@ -173,7 +193,7 @@ ViscosityInputs Simulation::viscosityInputs(double dt) const {
 // 8. Variational pressure projection.
 void Simulation::solvePressure(double dt, SubstepStats& stats) {
     cells_ = std::make_unique<FluidCellIndex>(
-        FluidCellIndex::build(geometry_, *phi_, weights_, *band_));
+        FluidCellIndex::build(geometry_, *phiWetted_, weights_, *band_));
     PressureInputs in = pressureInputs(dt);
     const openvdb::FloatGrid::Ptr target = densityCorrectionDivergence(
         geometry_, *phi_, mass_, *band_, solids_, scene_.solver.particlesPerCell,
@@ -188,7 +208,7 @@ void Simulation::solvePressure(double dt, SubstepStats& stats) {
 PressureInputs Simulation::pressureInputs(double dt) const {
     PressureInputs in;
     in.geometry = &geometry_;
-    in.phi = phi_.get();
+    in.phi = phiWetted_.get();
     in.faceWeights = &weights_;
     in.solids = &solids_;
     in.cells = cells_.get();
@@ -207,8 +227,9 @@ void Simulation::extrapolateVelocity() {
                                    noSlip, u_);
 }
 
-// 10. Grid→particle transfer, then reseeding.
-void Simulation::gridToParticles(SubstepStats& stats) {
+// 10. Grid→particle transfer, then reseeding, then the emitters' liquid over
+// [t, t + dt] (particles/emitters.h).
+void Simulation::gridToParticles(double dt, SubstepStats& stats) {
     capillary::gridToParticles(geometry_, u_, uOld_, scene_.solver.transfer,
                                scene_.solver.flipRatio, particles_);
     // Only where the surface is farther than a kernel radius (r + R voxels): nearer, the
@@ -224,6 +245,8 @@ void Simulation::gridToParticles(SubstepStats& stats) {
         scene_.solver.maxParticlesPerCell, reseedDepth, uint64_t(step_), particles_);
     stats.reseedAdded = rc.added;
     stats.reseedRemoved = rc.removed;
+    if (!emitters_.empty())
+        stats.emitted = emitters_.emit(time_, time_ + dt, solids_, uint64_t(step_), particles_).added;
 }
 
 void Simulation::buildBand() {
@@ -232,6 +255,14 @@ void Simulation::buildBand() {
     auto acc = band_->getAccessor();
     for (const openvdb::Vec3f& x : particles_.position)
         acc.setValueOn(geometry_.cellOf(openvdb::Vec3d(x)));
+    // Emitters that have not ended: mesh colliders must be on the grid where their
+    // particles are placed (analytic colliders are exact everywhere).
+    if (solids_.hasMeshes())
+        for (size_t i = 0; i < emitters_.size(); ++i) {
+            openvdb::Coord a, c;
+            if (!emitters_.activeAfter(i, time_) || !emitters_.cellBounds(i, &a, &c)) continue;
+            for (auto ijk = openvdb::CoordBBox(a, c).begin(); ijk; ++ijk) acc.setValueOn(*ijk);
+        }
     openvdb::tools::dilateActiveValues(band_->tree(), bandLayers_,
                                        openvdb::tools::NN_FACE_EDGE_VERTEX,
                                        openvdb::tools::IGNORE_TILES);
@@ -242,8 +273,8 @@ void Simulation::buildBand() {
     band_->tree().voxelizeActiveTiles();
 }
 
-// The cells of the fluid bodies' bounding boxes (clipped to the domain), dilated like
-// the band: where the first substep will work.
+// The cells of the fluid bodies' and emitters' bounding boxes (clipped to the domain),
+// dilated like the band: where the first substeps will work.
 openvdb::MaskGrid::Ptr Simulation::bodiesRegion() const {
     auto region = openvdb::MaskGrid::create(false);
     region->setTransform(geometry_.transform());
@@ -259,6 +290,11 @@ openvdb::MaskGrid::Ptr Simulation::bodiesRegion() const {
         if (a[0] > c[0] || a[1] > c[1] || a[2] > c[2]) continue;
         region->tree().denseFill(openvdb::CoordBBox(a, c), true, true);
     }
+    for (size_t i = 0; i < emitters_.size(); ++i) {
+        openvdb::Coord a, c;
+        if (emitters_.cellBounds(i, &a, &c))
+            region->tree().denseFill(openvdb::CoordBBox(a, c), true, true);
+    }
     openvdb::tools::dilateActiveValues(region->tree(), bandLayers_, openvdb::tools::NN_FACE_EDGE_VERTEX,
                                        openvdb::tools::EXPAND_TILES);
     return region;
@@ -269,8 +305,10 @@ double Simulation::fluidVolume() const {
     const double dx = geometry_.dx();
     double cells = 0;
     auto acc = phi_->getConstAccessor();
+    const bool mirrored = solids_.hasContactAngles();  // φf continues into those solids
     for (auto it = band_->cbeginValueOn(); it; ++it) {
         if (!geometry_.insideDomain(it.getCoord())) continue;
+        if (mirrored && solids_.phi(geometry_.cellCenter(it.getCoord())) <= 0) continue;
         cells += std::clamp(0.5 - acc.getValue(it.getCoord()) / dx, 0.0, 1.0);
     }
     return cells * dx * dx * dx;

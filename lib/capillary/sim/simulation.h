@@ -5,9 +5,6 @@
 //       TimeStep ts = sim.nextTimeStep(timeToFrame);
 //       SubstepStats s = sim.substep(ts);
 //   }
-//
-// The contact-angle stage (DESIGN stage 4) arrives with its issue and takes its place
-// in substep() between the ones here.
 #pragma once
 
 #include "capillary/core/scene.h"
@@ -17,6 +14,7 @@
 #include "capillary/grid/grid_geometry.h"
 #include "capillary/grid/mac_velocity.h"
 #include "capillary/levelset/fluid_sdf.h"
+#include "capillary/particles/emitters.h"
 #include "capillary/particles/particle_bins.h"
 #include "capillary/particles/particles.h"
 #include "capillary/sim/time_step.h"
@@ -41,6 +39,7 @@ struct SubstepStats {
     double pressureResidual = 0;
     int viscosityIterations = 0;  // 0 when the scene has no viscosity
     size_t reseedAdded = 0, reseedRemoved = 0;
+    size_t emitted = 0;         // particles added by fluid.emitters (particles/emitters.h)
     StageTimes seconds;
 };
 
@@ -58,7 +57,11 @@ public:
     const Particles& particles() const { return particles_; }
     Particles& particles() { return particles_; }
     const SolidSet& solids() const { return solids_; }
+    // φf from the particles (stage 3): the liquid's own surface (volume, reseeding, output).
     const openvdb::FloatGrid& fluidSdf() const { return *phi_; }
+    // φf continued into the solids by their contact angles (stage 4): what the curvature,
+    // viscosity and pressure read. The same grid as fluidSdf() when no collider has one.
+    const openvdb::FloatGrid& wettedFluidSdf() const { return *phiWetted_; }
     // κ (1/m) near the surface, null when the scene has no surface tension.
     const openvdb::FloatGrid* curvature() const { return kappa_.get(); }
     // p (Pa) at the fluid cells from the last pressure solve.
@@ -73,7 +76,9 @@ public:
     // The viscosity system's inputs (φf, solids, band, μ, rtol) for time step dt.
     ViscosityInputs viscosityInputs(double dt) const;
 
-    double fluidVolume() const;       // Σ clamp(½ − φf/dx, 0, 1) dx³ over domain cells
+    // Σ clamp(½ − φf/dx, 0, 1) dx³ over domain cells (outside the solids when colliders
+    // have contact angles: φf is mirrored into those, levelset/fluid_sdf.h)
+    double fluidVolume() const;
     double maxParticleSpeed() const;
     double kineticEnergy() const;     // Σ ½ (ρ dx³ / particles_per_cell) |v|²
 
@@ -82,12 +87,13 @@ private:
     void updateColliders(double dt);
     void advectParticles(double dt);
     void buildFluidSdf();
+    void extrapolateContactAngle();
     void computeCurvature();
     void particlesToGrid(double dt);
     void solveViscosity(double dt, SubstepStats& stats);
     void solvePressure(double dt, SubstepStats& stats);
     void extrapolateVelocity();
-    void gridToParticles(SubstepStats& stats);
+    void gridToParticles(double dt, SubstepStats& stats);
 
     void buildBand();
     openvdb::MaskGrid::Ptr bodiesRegion() const;
@@ -97,10 +103,11 @@ private:
     SolidSet solids_;
     FluidSdfParams sdfParams_;
     Particles particles_;
+    Emitters emitters_;
     std::optional<ParticleBins> bins_;
     openvdb::MaskGrid::Ptr band_;
     std::array<openvdb::FloatGrid::Ptr, 3> weights_;
-    openvdb::FloatGrid::Ptr phi_, kappa_, pressure_;
+    openvdb::FloatGrid::Ptr phi_, phiWetted_, kappa_, pressure_;
     MacVelocity u_, uOld_, mass_;
     std::unique_ptr<FluidCellIndex> cells_;
     double time_ = 0, lastDt_ = 0;

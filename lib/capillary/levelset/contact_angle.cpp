@@ -1,0 +1,118 @@
+#include "capillary/levelset/contact_angle.h"
+
+#include <openvdb/tools/FastSweeping.h>
+#include <openvdb/tools/Filter.h>
+#include <openvdb/tools/Interpolation.h>
+#include <openvdb/tools/Prune.h>
+#include <openvdb/tree/LeafManager.h>
+
+#include <cmath>
+
+namespace capillary {
+
+namespace {
+
+// φs at the cell centres of the band that lie inside a solid or within `reach` of one.
+openvdb::FloatGrid::Ptr solidDistanceNear(const GridGeometry& g, const SolidSet& solids,
+                                          const openvdb::MaskGrid& band, double reach) {
+    using namespace openvdb;
+    FloatGrid::Ptr phiS = FloatGrid::create(float(reach));
+    phiS->setTransform(g.transform());
+    phiS->tree().topologyUnion(band.tree());
+    tree::LeafManager<FloatTree> leaves(phiS->tree());
+    leaves.foreach([&](FloatTree::LeafNodeType& leaf, size_t) {
+        for (auto it = leaf.beginValueOn(); it; ++it) {
+            const double d = solids.phi(g.cellCenter(it.getCoord()));
+            if (d <= reach) it.setValue(float(d));
+            else {
+                it.setValue(float(reach));
+                it.setValueOff();
+            }
+        }
+    });
+    tools::pruneInactive(phiS->tree());
+    return phiS;
+}
+
+}  // namespace
+
+openvdb::FloatGrid::Ptr extrapolateContactAngle(const GridGeometry& g,
+                                                const openvdb::FloatGrid& phiF,
+                                                const SolidSet& solids,
+                                                const openvdb::MaskGrid& band,
+                                                const ContactAngleParams& params) {
+    using namespace openvdb;
+    const double dx = g.dx();
+    const double smoothReach = params.smoothingBandVoxels * dx;
+    const FloatGrid::Ptr phiS = solidDistanceNear(g, solids, band, std::max(smoothReach, 0.0));
+
+    // Algorithm 1 reads φf up to depth·dx into the solid; the particle SDF is a distance
+    // only ~1.5 voxels out (its redistancing's band), so fast sweeping carries it out
+    // (tools::maskSdf into the solid voxels alone was measured wrong by up to 4 voxels).
+    const FloatGrid::Ptr particles = tools::dilateSdf(
+        phiF, int(std::ceil(params.depthVoxels)) + 1, tools::NN_FACE_EDGE_VERTEX, /*nIter=*/1,
+        tools::FastSweepingDomain::SWEEP_GREATER_THAN_ISOVALUE);
+    FloatGrid::Ptr wet = particles->deepCopy();
+    wet->tree().topologyUnion(phiS->tree());
+
+    // Algorithm 1 in the solid voxels of colliders with a contact angle.
+    const double depth = params.depthVoxels * dx;
+    tree::LeafManager<FloatTree> leaves(wet->tree());
+    leaves.foreach([&](FloatTree::LeafNodeType& leaf, size_t) {
+        auto s = phiS->getConstAccessor();
+        auto p = particles->getConstUnsafeAccessor();
+        for (auto it = leaf.beginValueOn(); it; ++it) {
+            float ps;
+            if (!s.probeValue(it.getCoord(), ps) || ps > 0.f) continue;
+            const openvdb::Vec3d x = g.cellCenter(it.getCoord());
+            const double pf = p.getValue(it.getCoord());
+            if (pf >= depth) continue;
+            const double theta = solids.contactAngle(x);
+            if (std::isnan(theta)) continue;
+            // The particle surface at the wall point above x (for the voxels beneath it).
+            const openvdb::Vec3d wall = x - double(ps) * solids.normal(x, 0.5 * dx);
+            const double atWall = tools::BoxSampler::sample(p, g.worldToIndex(wall));
+            it.setValue(float(contactAngleExtrapolation(ps, theta, atWall)));
+        }
+    });
+
+    // Redistance (the construction is a distance only along the contact line's normal
+    // plane), then smooth inside the solid near its surface. Only inside: smoothing the
+    // liquid's own surface near the wall too (|φs| ≤ band) shifted it against the
+    // particles there, and a θ = 90° hemisphere blew up (2.3 m/s in 3 ms, against
+    // 0.17 m/s without smoothing).
+    if (FloatGrid::Ptr r = tools::sdfToSdf(*wet, /*isoValue=*/0.f, /*nIter=*/1)) wet = r;
+    if (params.smoothingIterations > 0) {
+        FloatGrid::Ptr alpha = FloatGrid::create(0.f);
+        alpha->setTransform(g.transform());
+        alpha->tree().topologyUnion(phiS->tree());
+        tree::LeafManager<FloatTree> a(alpha->tree());
+        a.foreach([&](FloatTree::LeafNodeType& leaf, size_t) {
+            auto s = phiS->getConstAccessor();
+            for (auto it = leaf.beginValueOn(); it; ++it)
+                it.setValue(s.getValue(it.getCoord()) <= 0.f &&
+                                    s.getValue(it.getCoord()) >= -smoothReach ? 1.f : 0.f);
+        });
+        tools::Filter<FloatGrid, FloatGrid> filter(*wet);
+        filter.gaussian(/*width=*/1, params.smoothingIterations, alpha.get());
+    }
+    // The stage changes φf only near the solids: elsewhere the particle SDF stands as
+    // stage 3 left it (the redistancing also rewrites, and prunes, the values stage 3
+    // left inactive, which the other stages read).
+    FloatGrid::Ptr result = phiF.deepCopy();
+    result->tree().topologyUnion(phiS->tree());
+    tree::LeafManager<FloatTree> out(result->tree());
+    out.foreach([&](FloatTree::LeafNodeType& leaf, size_t) {
+        auto s = phiS->getConstAccessor();
+        auto w = wet->getConstAccessor();
+        for (auto it = leaf.beginValueOn(); it; ++it)
+            if (s.isValueOn(it.getCoord())) it.setValue(w.getValue(it.getCoord()));
+    });
+    wet = result;
+    wet->setTransform(g.transform());
+    wet->setGridClass(GRID_LEVEL_SET);
+    wet->setName("surface_wetted");
+    return wet;
+}
+
+}  // namespace capillary

@@ -1,0 +1,89 @@
+// capillary/levelset/contact_angle.h — DESIGN stage 4: the fluid SDF continued into the
+// solids so that the curvature and the pressure see the wall's contact angle.
+//
+//   openvdb::FloatGrid::Ptr wet = extrapolateContactAngle(geometry, phiF, solids, band, p);
+//
+// Without this stage the liquid's SDF ends at the solid surface as if the solid were
+// air: the curvature at the contact line pulls the liquid off the wall (the talk's
+// hydrophobic Fig. 2a, an apparent angle near 180°). The talk's Algorithm 1 (§3) writes,
+// in every solid voxel (φs ≤ 0) whose fluid distance is below depth·dx,
+//
+//   if −φs > φf:  φf ← −φs
+//   d  ← √(φf² − φs²)                        (distance along the wall to the contact line)
+//   φf ← sin θ · d + cos θ · φs
+//
+// with φf > 0 outside the liquid and θ through the liquid (0° wets, 90° neutral). The new
+// zero set continues the liquid–air interface into the solid as a plane at angle θ to
+// the wall through the contact line: beside a contact line, at tangential distance a on
+// the dry side and depth h, the particle SDF reads √(a² + h²), so d = a and
+// φf = a sin θ − h cos θ, the signed distance to that plane. Beneath the liquid d = 0 and
+// φf = cos θ · φs < 0: the solid under a drop reads as liquid (so partly solid cells there
+// take part in the pressure solve as liquid, not as air at p = 0).
+//
+// Then the extended φf is redistanced (fast sweeping, as stage 3) and smoothed by
+// `smoothingIterations` Gaussian passes (OpenVDB tools::Filter::gaussian, 3³) in the
+// solid voxels within smoothingBand voxels of its surface, as the talk does ("near the
+// solid surface"): the continuation meets the wall unevenly and its kinks would show in
+// the curvature. The liquid's own surface is left as stage 3 built it (contact_angle.cpp
+// says what smoothing it did). Beyond the band of the solids φf is not changed at all.
+// The default is no pass: measured on the quarter sessile drop at 10 voxels per radius
+// (θ = 60°, tests/physics/test_sessile_drop.cpp), one pass raised the time-mean apparent
+// angle from 74° to 86° — the pass rounds the continuation's corner at the contact line
+// and reads as a less wetting wall.
+//
+// One change to the talk's algorithm: the tangential distance d is read at the wall.
+// The talk takes d = √(φf² − φs²) from the voxel's own φf, which is a only where the
+// particle surface ends exactly at the wall, and beneath the liquid clamps it to 0 (line
+// 3), writing cos θ · φs — at θ = 90° exactly 0, the surface itself, where the continued
+// plane should read a sin θ + cos θ φs with a < 0. Our particle surface reaches ~½–1
+// voxel into the wall (spheres of one voxel radius), so d came out short on the dry side
+// too. Measured on a θ = 90° hemisphere (10 voxels per radius) the talk's values pulled
+// the continuation ½ voxel into the liquid, the contact-line curvature went negative,
+// and the drop spread and blew up within 2 ms (1.5 m/s). Here the tangential term is φf
+// at the wall point above the voxel, x − φs n: on the dry side that is the distance along
+// the wall to the liquid, a, and the result is the talk's sin θ · a + cos θ · φs; on the
+// wetted side it is the distance to the interface, a sin θ where the liquid meets the
+// wall at θ, used as it is. Both are the distance to the plane at θ through the contact
+// line, continuous there, and straight down at 90°.
+//
+// Simplifications, both the talk's: θ ∈ [0°, 90°] (DESIGN.md says why), and the
+// continuation is a plane — it ignores the wall's own curvature within the depth.
+// Colliders without a contact angle are left as they are.
+#pragma once
+
+#include "capillary/geometry/solid_set.h"
+#include "capillary/grid/grid_geometry.h"
+
+#include <openvdb/openvdb.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace capillary {
+
+struct ContactAngleParams {
+    double depthVoxels = 4;            // Algorithm 1 where φf < depth·dx (the talk: 4)
+    int smoothingIterations = 0;       // Gaussian passes near the solid (the talk: 1)
+    double smoothingBandVoxels = 2;    // ... within this many voxels of its surface
+};
+
+// The continued φf at one solid voxel (Algorithm 1 with the tangential distance read at
+// the wall, see the header): φs (m, ≤ 0 in the solid), θ (radians, 0 … π/2), φf at the
+// wall point above the voxel (m). The caller checks φs ≤ 0 and that the voxel's own φf is
+// below depth·dx.
+inline double contactAngleExtrapolation(double phiS, double theta, double phiFAtWall) {
+    const double tangential = phiFAtWall >= 0 ? std::sin(theta) * phiFAtWall  // dry wall
+                                              : phiFAtWall;                   // wetted
+    return tangential + std::cos(theta) * phiS;
+}
+
+// Stage 4 over the band: φf extended into the solids that have a contact angle,
+// redistanced and smoothed near them. Returns a new level set (same transform, a band
+// covering φf's and the band's solid voxels); φf itself is not changed.
+openvdb::FloatGrid::Ptr extrapolateContactAngle(const GridGeometry& g,
+                                                const openvdb::FloatGrid& phiF,
+                                                const SolidSet& solids,
+                                                const openvdb::MaskGrid& band,
+                                                const ContactAngleParams& params);
+
+}  // namespace capillary
