@@ -1,10 +1,8 @@
 # sessile-drop — a 1 mm-radius hemisphere of water relaxing on a plate, gravity off.
-# NEEDS the surface-tension and contact-angle features (fluid.surface_tension,
-# colliders[].<shape>.contact_angle); until they land capillary-run rejects this file
-# with an "unknown key" error and scripts/foam/run_capillary.py reports that.
 # Variants (case.json) set colliders.0.box.contact_angle to 30, 60, 90, 120; the
-# contact-angle extrapolation of DESIGN.md (Algorithm 1) covers 0-90 deg only, so the
-# 120 deg variant needs its extension first.
+# contact-angle stage (DESIGN.md stage 4, lib/capillary/levelset/contact_angle.h) covers
+# 0-90 deg only, so capillary-run rejects the 120 deg variant (contact_angle range) and
+# scripts/foam/run_capillary.py reports that.
 # The drop body is a sphere centred on the plate: the half inside the collider is not
 # fluid.  Equilibrium: the spherical cap of the hemisphere's volume (README.md).
 domain: {min: [-0.0026, -0.0003, -0.0026], max: [0.0026, 0.0026, 0.0026], dx: 1.0e-4}

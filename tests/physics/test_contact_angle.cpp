@@ -184,11 +184,7 @@ TEST(ContactAngleStage, LeavesTheLiquidAwayFromTheSolidAsItWas) {
         ++cells;
         const float pa = a.getValue(c), pb = b.getValue(c);
         if ((pa < 0) != (pb < 0)) ++signs;
-        if (std::abs(pa) < 2.5 * dx && std::abs(double(pa - pb)) / dx > worst) {
-            worst = std::abs(double(pa - pb)) / dx;
-            std::printf("  cell %d %d %d: phi %.3f (on %d) wetted %.3f voxels\n", c[0], c[1], c[2], pa / dx, int(sim.fluidSdf().tree().isValueOn(c)), pb / dx);
-            std::printf("    wet on %d leaf %d; phiS %.3f\n", int(sim.wettedFluidSdf().tree().isValueOn(c)), int(sim.wettedFluidSdf().tree().probeConstLeaf(c) != nullptr), sim.solids().phi(sim.geometry().cellCenter(c)) / dx);
-        }
+        worst = std::max(worst, std::abs(double(pa - pb)) / dx);
     }
     std::printf("away from the plate: %d cells, %d of opposite sign, worst |difference| %.3g voxel\n",
                 cells, signs, worst);
@@ -197,27 +193,5 @@ TEST(ContactAngleStage, LeavesTheLiquidAwayFromTheSolidAsItWas) {
     EXPECT_LT(worst, 0.05);
 }
 
-}  // namespace
-}  // namespace capillary
-namespace capillary {
-namespace {
-TEST(ContactAngleDebug, CurvatureNearTheContactLine) {
-    for (const char* theta : {"90", "none"}) {
-        std::string yaml = sessileQuarterScene(90, 1e-4);
-        if (std::string(theta) == "none") yaml.replace(yaml.find(", contact_angle: 90"), 19, "");
-        Simulation sim(test::sceneFrom(yaml));
-        sim.substep(sim.nextTimeStep(1.0));
-        auto k = sim.curvature()->getConstAccessor();
-        auto w = sim.wettedFluidSdf().getConstAccessor();
-        std::printf("theta %s, kappa R/2 and phi/dx along x at z = 0:\n", theta);
-        for (int j = 1; j < 9; ++j) {
-            std::printf(" y %5.2f:", sim.geometry().cellCenter(openvdb::Coord(0, j, 0))[1] * 1e3);
-            for (int i = 6; i < 14; ++i)
-                std::printf(" %5.2f/%5.2f", k.getValue(openvdb::Coord(i, j, 0)) * 0.0005,
-                            w.getValue(openvdb::Coord(i, j, 0)) / 1e-4);
-            std::printf("\n");
-        }
-    }
-}
 }  // namespace
 }  // namespace capillary

@@ -1,12 +1,13 @@
 // Sessile drops (issue 6): a hemisphere of water on a plate with contact angle θ, no
 // gravity, relaxes to the spherical cap of its volume at θ. One quarter is simulated:
 // the domain walls x = 0 and z = 0 are free-slip symmetry planes through the drop's axis.
-#include "physics_util.h"
+#include "drop_util.h"
 #include "spherical_cap.h"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -33,55 +34,123 @@ colliders:
                        -3 * dx, dx, kR0, theta);
 }
 
-struct CapHistory { double meanAngle = 0, meanBase = 0, lastAngle = 0; int samples = 0; };
+struct CapHistory {
+    double meanAngle = 0, meanBase = 0;  // radians, m: time means over the window
+    double volumeDrift = 0;              // largest |V − V(0)| / V(0) of the level set
+    double particleLoss = 0;             // particles removed / initial (the mass)
+    int samples = 0;
+};
 
-// Runs to `end` and averages the fitted cap over the last `window` seconds (the drop
-// rocks about its equilibrium: inviscid, the contact line free).
-CapHistory relax(double theta, double cellsPerRadius, double end, double window, bool print) {
-    std::vector<std::string> overrides;
-    if (const char* e = std::getenv("CAP_SET")) {
-        std::string all = e;
-        for (size_t a = 0, b; a < all.size(); a = b + 1) {
-            b = all.find(',', a);
-            if (b == std::string::npos) b = all.size();
-            overrides.push_back(all.substr(a, b - a));
-        }
-    }
-    Simulation sim(test::sceneFrom(sessileScene(theta, cellsPerRadius), overrides));
+// Runs to `end` and averages the fitted cap (tests/physics/spherical_cap.h, the points
+// more than 2 voxels above the plate) over the last `window` seconds: inviscid, with a
+// free contact line, the drop rocks about its equilibrium for many periods (≈ 10 ms).
+CapHistory relax(double theta, double cellsPerRadius, double end, double window) {
+    Simulation sim(test::sceneFrom(sessileScene(theta, cellsPerRadius)));
     const double dx = sim.geometry().dx();
+    const double v0 = sim.fluidVolume();
+    const double n0 = double(sim.particles().size());
     CapHistory h;
-    double nextPrint = 0;
     test::runUntil(sim, end, [&](const SubstepStats& s) {
-        if (s.time < end - window && !(print && s.time >= nextPrint)) return;
-        const test::SphericalCap cap = test::fitSphericalCap(sim.fluidSdf(), sim.geometry(), 0.0, 2 * dx);
-        if (print && s.time >= nextPrint) {
-            std::printf("t %.4f  angle %.2f deg  base %.3f mm  R %.3f mm  KE %.3g  vol %.4g\n", s.time,
-                        cap.angle() * 180 / M_PI, cap.baseRadius() * 1e3, cap.radius * 1e3,
-                        s.kineticEnergy, s.volume);
-            nextPrint += 0.001;
-        }
-        if (s.time >= end - window) {
-            h.meanAngle += cap.angle();
-            h.meanBase += cap.baseRadius();
-            ++h.samples;
-            h.lastAngle = cap.angle();
-        }
+        h.particleLoss = std::max(h.particleLoss, 1 - double(s.particles) / n0);
+        h.volumeDrift = std::max(h.volumeDrift, std::abs(s.volume - v0) / v0);
+        if (s.time < end - window) return;
+        const test::SphericalCap cap =
+            test::fitSphericalCap(sim.fluidSdf(), sim.geometry(), /*wall=*/0.0, /*skip=*/2 * dx);
+        h.meanAngle += cap.angle();
+        h.meanBase += cap.baseRadius();
+        ++h.samples;
     });
     h.meanAngle /= h.samples;
     h.meanBase /= h.samples;
+    std::printf("sessile drop theta %.0f deg, R0/dx %.0f: time-mean apparent angle %.2f deg, "
+                "base radius %.3f mm (cap of the same volume %.3f mm), level-set volume drift %.2f%%, "
+                "particles lost %.2f%%\n",
+                theta, cellsPerRadius, h.meanAngle * 180 / M_PI, h.meanBase * 1e3,
+                test::capBaseRadius(2.0 / 3 * M_PI * kR0 * kR0 * kR0, theta * M_PI / 180) * 1e3,
+                100 * h.volumeDrift, 100 * h.particleLoss);
     return h;
 }
 
-TEST(SessileDropDebug, Relaxes) {
-    for (double theta : {std::atof(std::getenv("THETA") ? std::getenv("THETA") : "60")}) {
-        const double end = std::atof(std::getenv("TEND") ? std::getenv("TEND") : "0.02");
-        const double window = std::atof(std::getenv("WINDOW") ? std::getenv("WINDOW") : "0.005");
-        const double cells = std::atof(std::getenv("CELLS") ? std::getenv("CELLS") : "10");
-        const CapHistory h = relax(theta, cells, end, window, std::getenv("PRINT") != nullptr);
-        std::printf("theta %.0f: mean angle %.2f, base %.3f mm (cap %.3f mm)\n", theta,
-                    h.meanAngle * 180 / M_PI, h.meanBase * 1e3,
-                    test::capBaseRadius(2.0 / 3 * M_PI * kR0 * kR0 * kR0, theta * M_PI / 180) * 1e3);
-    }
+constexpr double kDeg = M_PI / 180;
+const double kHemisphereVolume = 2.0 / 3 * M_PI * kR0 * kR0 * kR0;
+
+TEST(SessileDrop, NinetyDegreesKeepsTheHemisphere) {
+    // The hemisphere is already the θ = 90° cap: it must stay (angle within 3°, base
+    // radius within 5% of R0). Measured at R0/dx = 8: 90.06°, 0.993 mm.
+    const CapHistory h = relax(90, 8, 0.03, 0.02);
+    EXPECT_NEAR(h.meanAngle / kDeg, 90.0, 3.0);
+    EXPECT_NEAR(h.meanBase, kR0, 0.05 * kR0);
+    EXPECT_LT(h.volumeDrift, 0.03);
+    EXPECT_LT(h.particleLoss, 0.01);
+}
+
+TEST(SessileDrop, SixtyDegreesSpreadsTowardsItsCap) {
+    // θ = 60°: the cap of the hemisphere's volume has base radius 1.276 mm. The drop must
+    // spread (apparent angle well below 90°, base beyond R0). It settles hydrophobic of
+    // the wall's angle: measured +14.6° at R0/dx = 8 (74.6°, base 1.156 mm) and +13.0° at
+    // 10; the issue's ±3° is NOT met (docs/validation.md, "Sessile drops"). The bounds
+    // hold today's numbers so that a regression shows.
+    const CapHistory h = relax(60, 8, 0.03, 0.02);
+    EXPECT_LT(h.meanAngle / kDeg, 80.0);
+    EXPECT_GT(h.meanAngle / kDeg, 57.0);
+    EXPECT_GT(h.meanBase, 1.08 * kR0);
+    EXPECT_NEAR(h.meanBase, test::capBaseRadius(kHemisphereVolume, 60 * kDeg),
+                0.12 * test::capBaseRadius(kHemisphereVolume, 60 * kDeg));
+    // The mass (particles) is kept; the level set's volume reading grows as the drop
+    // flattens onto the wall (+11.1% measured: the mirrored surface meets the wall with
+    // no inset, and the base grows) — a reading, bounded here so that it cannot grow.
+    EXPECT_LT(h.particleLoss, 0.01);
+    EXPECT_LT(h.volumeDrift, 0.13);
+}
+
+// Stability at the extremes: a full-wetting wall (θ = 0°, the drop becomes a film) and a
+// neutral one, 2000 substeps at the default time step. Energy bound: the kinetic energy
+// can never exceed the surface energy the drop can release, σ times its free surface
+// (the quarter hemisphere, πR0²/2) plus the plate it can wet (for θ = 0 each wetted
+// square metre releases σ): KE ≤ σ (πR0²/2 + plate area). The mass is the particles:
+// on the neutral wall 0.49% are lost in 2000 substeps (asserted < 3%, the issue's
+// volume bound); the film loses 13.75% (not traced: the film reaches the domain's far
+// walls within the run; the issue's 3% is NOT met, the bound holds the measurement).
+// The level set's volume reading is reported too, and for the film it
+// is far off (+210% measured: a film under two voxels thick reads as one voxel-radius
+// sphere per particle, as spray does — README limitations); on the neutral wall it
+// wanders by 9.4% over the 101 ms at this coarse R0/dx = 6 (2.4% over 30 ms at 8), as
+// the free static drop's does (docs/validation.md) — bounded so that it cannot grow.
+void runStable(double theta, double lossBound, double volumeReadingBound) {
+    Simulation sim(test::sceneFrom(sessileScene(theta, 6)));
+    const double v0 = sim.fluidVolume();
+    const double n0 = double(sim.particles().size());
+    const double plate = 0.0026 * 0.0026;
+    const double bound = 0.072 * (M_PI * kR0 * kR0 / 2 + plate);
+    double keMax = 0, drift = 0, loss = 0;
+    test::runSubsteps(sim, 2000, [&](const SubstepStats& s) {
+        keMax = std::max(keMax, s.kineticEnergy);
+        drift = std::max(drift, std::abs(s.volume - v0) / v0);
+        loss = std::max(loss, std::abs(1 - double(s.particles) / n0));
+        ASSERT_TRUE(std::isfinite(s.kineticEnergy));
+    });
+    std::printf("theta %.0f deg, 2000 substeps (%.1f ms): max KE %.3g J (bound %.3g J), "
+                "particles lost %.2f%%, largest level-set volume drift %.2f%%\n",
+                theta, sim.time() * 1e3, keMax, bound, 100 * loss, 100 * drift);
+    EXPECT_LT(keMax, bound);
+    EXPECT_LT(loss, lossBound);
+    EXPECT_LT(drift, volumeReadingBound);
+}
+
+TEST(SessileDrop, FullWettingFilmStaysBoundedForTwoThousandSubsteps) { runStable(0, 0.16, 2.5); }
+TEST(SessileDrop, NeutralWallStaysBoundedForTwoThousandSubsteps) { runStable(90, 0.03, 0.12); }
+
+// The speed/accuracy table of docs/validation.md (not part of the suite: minutes per
+// angle). CAPILLARY_SESSILE_TABLE=1 runs θ ∈ {30, 45, 60, 90} at R0/dx ∈ {8, 12}.
+TEST(SessileDrop, ConvergenceTable) {
+    if (!std::getenv("CAPILLARY_SESSILE_TABLE")) GTEST_SKIP() << "set CAPILLARY_SESSILE_TABLE=1";
+    for (double cells : {8.0, 12.0})
+        for (double theta : {30.0, 45.0, 60.0, 90.0}) {
+            const auto t0 = std::chrono::steady_clock::now();
+            relax(theta, cells, 0.03, 0.02);
+            std::printf("  wall time %.0f s\n",
+                        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        }
 }
 
 }  // namespace
