@@ -1,8 +1,7 @@
 # sessile-drop — a 1 mm-radius hemisphere of water relaxing on a plate, gravity off.
-# Variants (case.json) set colliders.0.box.contact_angle to 30, 60, 90, 120; the
-# contact-angle stage (DESIGN.md stage 4, lib/capillary/levelset/contact_angle.h) covers
-# 0-90 deg only, so capillary-run rejects the 120 deg variant (contact_angle range) and
-# scripts/foam/run_capillary.py reports that.
+# Variants (case.json) set colliders.0.box.contact_angle to 30, 60, 90, 120 (the
+# contact-angle stage, DESIGN.md stage 4, lib/capillary/levelset/contact_angle.h; past
+# 90 deg by the plane continued beneath the liquid).
 # The drop body is a sphere centred on the plate: the half inside the collider is not
 # fluid.  Equilibrium: the spherical cap of the hemisphere's volume (README.md).
 domain: {min: [-0.0026, -0.0003, -0.0026], max: [0.0026, 0.0026, 0.0026], dx: 1.0e-4}

@@ -50,8 +50,8 @@ TEST(ContactAngleExtrapolation, ZeroDegreesMakesTheSolidLiquid) {
 TEST(ContactAngleExtrapolation, IsTheDistanceToThePlaneAtTheContactAngle) {
     // The interface continued into the solid as the plane through the contact line at θ to
     // the wall: signed distance a sin θ − h cos θ (positive on the air side), on both sides
-    // of the contact line.
-    for (double theta : {15.0, 30.0, 45.0, 60.0, 75.0, 90.0})
+    // of the contact line; past 90° the plane runs beneath the liquid (hydrophobic).
+    for (double theta : {15.0, 30.0, 45.0, 60.0, 75.0, 90.0, 120.0, 150.0})
         for (double a : {-2.0, -0.7, 0.0, 0.7, 2.0})
             for (double h : {0.3, 1.5, 3.5}) {
                 const double t = theta * kDeg;

@@ -103,6 +103,20 @@ TEST(SessileDrop, SixtyDegreesSpreadsTowardsItsCap) {
     EXPECT_LT(h.volumeDrift, 0.13);
 }
 
+TEST(SessileDrop, HundredTwentyDegreesContractsTowardsItsCap) {
+    // Past 90° (the plane continued beneath the liquid, levelset/contact_angle.h): the
+    // cap of the hemisphere's volume at 120° has base radius 0.727 mm. The drop must
+    // contract (angle above 100°, base below 0.95 R0). Measured at R0/dx = 8: 105.2°,
+    // base 0.852 mm — as far on the neutral side as θ = 60° (74.6°): the apparent angle
+    // is pulled ~15° towards 90° on both sides (docs/validation.md, "Sessile drops").
+    const CapHistory h = relax(120, 8, 0.03, 0.02);
+    EXPECT_GT(h.meanAngle / kDeg, 100.0);
+    EXPECT_LT(h.meanAngle / kDeg, 123.0);
+    EXPECT_LT(h.meanBase, 0.95 * kR0);
+    EXPECT_LT(h.particleLoss, 0.01);
+    EXPECT_LT(h.volumeDrift, 0.03);
+}
+
 // Stability at the extremes: a full-wetting wall (θ = 0°, the drop becomes a film) and a
 // neutral one, 2000 substeps at the default time step. Energy bound: the kinetic energy
 // can never exceed the surface energy the drop can release, σ times its free surface
@@ -140,12 +154,27 @@ void runStable(double theta, double lossBound, double volumeReadingBound) {
 TEST(SessileDrop, FullWettingFilmStaysBoundedForTwoThousandSubsteps) { runStable(0, 0.16, 2.5); }
 TEST(SessileDrop, NeutralWallStaysBoundedForTwoThousandSubsteps) { runStable(90, 0.03, 0.12); }
 
-// The speed/accuracy table of docs/validation.md (not part of the suite: minutes per
-// angle). CAPILLARY_SESSILE_TABLE=1 runs θ ∈ {30, 45, 60, 90} at R0/dx ∈ {8, 12}.
+// Numbers from a comma-separated environment variable, or `fallback`.
+std::vector<double> listFromEnv(const char* name, std::vector<double> fallback) {
+    const char* e = std::getenv(name);
+    if (!e) return fallback;
+    std::vector<double> v;
+    for (const char* p = e; *p;) {
+        char* end = nullptr;
+        v.push_back(std::strtod(p, &end));
+        p = (*end == ',') ? end + 1 : end;
+        if (end == p && *p) break;
+    }
+    return v;
+}
+
+// The speed/accuracy table of docs/validation.md (not part of the suite: a minute or
+// more per run). CAPILLARY_SESSILE_TABLE=1 runs θ ∈ CAPILLARY_SESSILE_ANGLES (default
+// 30,45,60,90) at R0/dx ∈ CAPILLARY_SESSILE_CELLS (default 8,12).
 TEST(SessileDrop, ConvergenceTable) {
     if (!std::getenv("CAPILLARY_SESSILE_TABLE")) GTEST_SKIP() << "set CAPILLARY_SESSILE_TABLE=1";
-    for (double cells : {8.0, 12.0})
-        for (double theta : {30.0, 45.0, 60.0, 90.0}) {
+    for (double cells : listFromEnv("CAPILLARY_SESSILE_CELLS", {8, 12}))
+        for (double theta : listFromEnv("CAPILLARY_SESSILE_ANGLES", {30, 45, 60, 90})) {
             const auto t0 = std::chrono::steady_clock::now();
             relax(theta, cells, 0.03, 0.02);
             std::printf("  wall time %.0f s\n",

@@ -48,7 +48,7 @@
 //                    pivot: [..] m = [0,0,0]}   (sequence or keyframes, not both)
 //       each shape may add roughness: {viscosity_multiplier: = 1, band_voxels: cells = 1}
 //       (μ × multiplier within the band of the surface: the talk's 10× in one voxel)
-//       and contact_angle: deg in [0, 90] (absent: no extrapolation into this solid)
+//       and contact_angle: deg in [0, 180] (absent: no extrapolation into this solid)
 //   solver:
 //     transfer: apic | flip = apic
 //     flip_ratio: [0,1] = 0.95        (FLIP/PIC blend; only with transfer: flip)
@@ -142,7 +142,7 @@ struct Collider {
     MeshSource mesh;
     // μ × viscosityMultiplier within bandVoxels·dx of the surface (and inside it).
     struct Roughness { double viscosityMultiplier = 1; double bandVoxels = 1; } roughness;
-    // Static contact angle through the liquid, 0–90°; absent: φf is not extrapolated into
+    // Static contact angle through the liquid, 0–180°; absent: φf is not extrapolated into
     // this collider (the talk's hydrophobic 180° look).
     std::optional<double> contactAngleDegrees;
 };

@@ -53,10 +53,10 @@ std::vector<Key> declare() {
     // The wetting of a collider (DESIGN stage 4, levelset/contact_angle.h).
     auto wetting = [&](const std::string& shape) {
         return std::vector<Key>{
-            k(shape + ".contact_angle", T::Number, "deg", opt, "", Range{0, 90},
+            k(shape + ".contact_angle", T::Number, "deg", opt, "", Range{0, 180},
               "static contact angle of water on this collider, through the liquid (0 wets "
-              "fully, 90 neutral); absent: no extrapolation into the solid, which reads "
-              "as strongly hydrophobic (the talk's Fig. 2a)"),
+              "fully, 90 neutral, above 90 hydrophobic); absent: no extrapolation into the "
+              "solid, which reads as strongly hydrophobic (the talk's Fig. 2a)"),
         };
     };
     std::vector<Key> v = {

@@ -12,7 +12,8 @@
 //   d  ← √(φf² − φs²)                        (distance along the wall to the contact line)
 //   φf ← sin θ · d + cos θ · φs
 //
-// with φf > 0 outside the liquid and θ through the liquid (0° wets, 90° neutral). The new
+// with φf > 0 outside the liquid and θ through the liquid (0° wets, 90° neutral, 180°
+// repels). The new
 // zero set continues the liquid–air interface into the solid as a plane at angle θ to
 // the wall through the contact line: beside a contact line, at tangential distance a on
 // the dry side and depth h, the particle SDF reads √(a² + h²), so d = a and
@@ -46,8 +47,14 @@
 // wall at θ, used as it is. Both are the distance to the plane at θ through the contact
 // line, continuous there, and straight down at 90°.
 //
-// Simplifications, both the talk's: θ ∈ [0°, 90°] (DESIGN.md says why), and the
-// continuation is a plane — it ignores the wall's own curvature within the depth.
+// Past 90°: the talk stops at 90° because its d is an unsigned distance (DESIGN.md).
+// Read at the wall, the tangential term is signed, and the same formula is the plane at
+// θ for θ ∈ (90°, 180°] too — it then runs beneath the liquid, and the solid under the
+// contact line reads air (hydrophobic). Stable on the 120° sessile drop (apparent 105°,
+// tests/physics/test_sessile_drop.cpp); not yet compared with interFoam's.
+//
+// Simplification, the talk's: the continuation is a plane — it ignores the wall's own
+// curvature within the depth.
 // Colliders without a contact angle are left as they are.
 #pragma once
 

@@ -1,0 +1,48 @@
+// Scene keys of the contact-angle stage: a collider's contact_angle and
+// fluid.contact_extrapolation.
+#include "scene_test_util.h"
+
+namespace capillary {
+namespace {
+
+TEST(SceneContactAngle, AbsentMeansNoExtrapolation) {
+    const Scene s = loadSceneFromString(
+        test::kDomain + "colliders:\n  - box: {min: [0, 0, 0], max: [1, 0.2, 1]}\n", "test.yaml");
+    ASSERT_EQ(s.colliders.size(), 1u);
+    EXPECT_FALSE(s.colliders[0].contactAngleDegrees.has_value());
+    EXPECT_EQ(s.fluid.contactExtrapolation.depthVoxels, 4.0);
+    EXPECT_EQ(s.fluid.contactExtrapolation.smoothingIterations, 0);
+    EXPECT_EQ(s.fluid.contactExtrapolation.smoothingBandVoxels, 2.0);
+}
+
+TEST(SceneContactAngle, ReadsEveryShapeAndTheStageParameters) {
+    const Scene s = loadSceneFromString(test::kDomain + R"(fluid:
+  contact_extrapolation: {depth: 3, smoothing_iterations: 1, smoothing_band: 1.5}
+colliders:
+  - box: {min: [0, 0, 0], max: [1, 0.2, 1], contact_angle: 45}
+  - sphere: {center: [0.5, 0.5, 0.5], radius: 0.1, contact_angle: 0}
+  - half_space: {point: [0, 0, 0], normal: [0, 1, 0], contact_angle: 120}
+)",
+                                        "test.yaml");
+    ASSERT_EQ(s.colliders.size(), 3u);
+    EXPECT_EQ(*s.colliders[0].contactAngleDegrees, 45.0);
+    EXPECT_EQ(*s.colliders[1].contactAngleDegrees, 0.0);
+    EXPECT_EQ(*s.colliders[2].contactAngleDegrees, 120.0);
+    EXPECT_EQ(s.fluid.contactExtrapolation.depthVoxels, 3.0);
+    EXPECT_EQ(s.fluid.contactExtrapolation.smoothingIterations, 1);
+    EXPECT_EQ(s.fluid.contactExtrapolation.smoothingBandVoxels, 1.5);
+}
+
+TEST(SceneContactAngle, RejectsAnglesOutsideZeroToHundredEighty) {
+    EXPECT_SCENE_ERROR(test::kDomain +
+                           "colliders:\n  - box: {min: [0, 0, 0], max: [1, 0.2, 1], contact_angle: 190}\n",
+                       "test.yaml:3: colliders[0].box.contact_angle", "190");
+    EXPECT_SCENE_ERROR(test::kDomain +
+                           "colliders:\n  - box: {min: [0, 0, 0], max: [1, 0.2, 1], contact_angle: -5}\n",
+                       "test.yaml:3: colliders[0].box.contact_angle", "-5");
+    EXPECT_SCENE_ERROR(test::kDomain + "fluid:\n  contact_extrapolation: {depth: 0}\n",
+                       "test.yaml:3: fluid.contact_extrapolation.depth", "0");
+}
+
+}  // namespace
+}  // namespace capillary
