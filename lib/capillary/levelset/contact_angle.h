@@ -28,9 +28,10 @@
 // the curvature. The liquid's own surface is left as stage 3 built it (contact_angle.cpp
 // says what smoothing it did). Beyond the band of the solids φf is not changed at all.
 // The default is no pass: measured on the quarter sessile drop at 10 voxels per radius
-// (θ = 60°, tests/physics/test_sessile_drop.cpp), one pass raised the time-mean apparent
-// angle from 74° to 86° — the pass rounds the continuation's corner at the contact line
-// and reads as a less wetting wall.
+// (θ = 60°, tests/physics/test_sessile_drop.cpp, before the ghost particles were sheared,
+// levelset/fluid_sdf.h), one pass raised the time-mean apparent angle from 74° to 86° —
+// the pass rounds the continuation's corner at the contact line and reads as a less
+// wetting wall.
 //
 // One change to the talk's algorithm: the tangential distance d is read at the wall.
 // The talk takes d = √(φf² − φs²) from the voxel's own φf, which is a only where the
@@ -50,8 +51,9 @@
 // Past 90°: the talk stops at 90° because its d is an unsigned distance (DESIGN.md).
 // Read at the wall, the tangential term is signed, and the same formula is the plane at
 // θ for θ ∈ (90°, 180°] too — it then runs beneath the liquid, and the solid under the
-// contact line reads air (hydrophobic). Stable on the 120° sessile drop (apparent 105°,
-// tests/physics/test_sessile_drop.cpp); not yet compared with interFoam's.
+// contact line reads air (hydrophobic). Stable on the 120° sessile drop (apparent
+// 116.4° at 8 voxels per radius, tests/physics/test_sessile_drop.cpp); not yet compared
+// with interFoam's.
 //
 // Simplification, the talk's: the continuation is a plane — it ignores the wall's own
 // curvature within the depth.

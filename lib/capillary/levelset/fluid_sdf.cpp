@@ -4,6 +4,7 @@
 #include <openvdb/points/PointDataGrid.h>
 #include <openvdb/points/PointRasterizeSDF.h>
 #include <openvdb/tools/FastSweeping.h>
+#include <openvdb/tools/Interpolation.h>
 #include <openvdb/tools/PointIndexGrid.h>
 
 namespace capillary {
@@ -39,7 +40,8 @@ openvdb::points::PointDataGrid::Ptr makePointDataGrid(const GridGeometry& g,
 }
 
 openvdb::FloatGrid::Ptr buildFluidSdf(const GridGeometry& g, const Particles& particles,
-                                      const FluidSdfParams& params, const SolidSet* wettable) {
+                                      const FluidSdfParams& params, const SolidSet* wettable,
+                                      const openvdb::FloatGrid* previous) {
     using namespace openvdb;
     const double dx = g.dx();
     if (particles.size() == 0) {
@@ -74,7 +76,26 @@ openvdb::FloatGrid::Ptr buildFluidSdf(const GridGeometry& g, const Particles& pa
             const openvdb::Vec3d x(mirrored.position[i]);
             const double phiS = wettable->phi(x);
             if (phiS >= reach || phiS < 0 || std::isnan(wettable->contactAngle(x))) continue;
-            const openvdb::Vec3d m = x - 2 * phiS * wettable->normal(x, 0.5 * dx);
+            const openvdb::Vec3d n = wettable->normal(x, 0.5 * dx);
+            openvdb::Vec3d m = x - 2 * phiS * n;
+            if (previous) {
+                auto acc = previous->getConstUnsafeAccessor();
+                openvdb::Vec3d grad;
+                for (int a = 0; a < 3; ++a) {
+                    openvdb::Vec3d e(0.0);
+                    e[a] = 0.5 * dx;
+                    grad[a] = (openvdb::tools::BoxSampler::sample(acc, g.worldToIndex(x + e)) -
+                               openvdb::tools::BoxSampler::sample(acc, g.worldToIndex(x - e))) / dx;
+                }
+                const openvdb::Vec3d gt = grad - grad.dot(n) * n;
+                const double theta = wettable->contactAngle(x);
+                if (gt.length() > 0.5) {
+                    // cot θ, the shear per unit height; at most 2R along the wall (θ → 0).
+                    const double cot = std::cos(theta) / std::max(std::sin(theta), 1e-6);
+                    const double shift = std::clamp(2 * phiS * cot, -2 * reach, 2 * reach);
+                    m += shift * gt / gt.length();
+                }
+            }
             mirrored.position.push_back(openvdb::Vec3f(m));
         }
     }

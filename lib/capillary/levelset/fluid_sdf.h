@@ -13,9 +13,12 @@
 // it where no particles are beyond. Without this a resting pool's surface sags at the
 // walls and drives a steady flow towards them (measured: 0.1 m/s at the corners).
 // Colliders with a contact angle (`wettable`, may be null): particles within R of such
-// a solid are mirrored across its surface (x − 2 φs ∇φs) the same way, so that the
-// surface meets the wall at 90° before the contact-angle stage (contact_angle.h) bends
-// it to θ. Without it the averaged-sphere surface rounds off at the wall (no particles
+// a solid get a ghost image beyond its surface, so that the averaged-sphere surface
+// continues through the wall instead of rounding off. A plain mirror (x − 2 φs n) makes
+// the surface meet the wall at 90° whatever θ; the image is therefore also sheared
+// along the wall by 2 φs cot θ towards the dry side (t, the tangential gradient of the
+// `previous` substep's φf where it is clear, |∇t φf| > ½): an interface line meeting
+// the wall at θ maps onto its own straight continuation. Without it the averaged-sphere surface rounds off at the wall (no particles
 // beyond it) and the rounded foot reads as a hydrophobic angle: measured, a θ = 90°
 // hemisphere (10 voxels per radius) receded to 130° within 5 ms. Colliders without a
 // contact angle are not mirrored (the talk's hydrophobic default).
@@ -39,7 +42,8 @@ struct FluidSdfParams {
 
 openvdb::FloatGrid::Ptr buildFluidSdf(const GridGeometry& g, const Particles& particles,
                                       const FluidSdfParams& params,
-                                      const SolidSet* wettable = nullptr);
+                                      const SolidSet* wettable = nullptr,
+                                      const openvdb::FloatGrid* previous = nullptr);
 
 // Points grid holding the particles' positions (and velocity as attribute "v" when
 // `withVelocity`), on the simulation transform: used for rasterization and output.

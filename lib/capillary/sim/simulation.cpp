@@ -124,8 +124,9 @@ void Simulation::advectParticles(double dt) {
 
 // 3. Fluid SDF from the particles.
 void Simulation::buildFluidSdf() {
-    phi_ = capillary::buildFluidSdf(geometry_, particles_, sdfParams_,
-                                    solids_.hasContactAngles() ? &solids_ : nullptr);
+    const bool wets = solids_.hasContactAngles();
+    phi_ = capillary::buildFluidSdf(geometry_, particles_, sdfParams_, wets ? &solids_ : nullptr,
+                                    wets ? phi_.get() : nullptr);
 }
 
 // 4. φf continued into the solids at their contact angles (skipped when none has one).
