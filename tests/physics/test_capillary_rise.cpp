@@ -1,0 +1,104 @@
+// Capillary rise between two plates (issue 6): water between vertical plates w apart,
+// wall contact angle θ, stands h = 2σ cos θ / (ρ g w) above the reservoir (Jurin's law,
+// the mean height of the column). Half the slot is simulated: the domain wall x = 0 is
+// the symmetry plane between the plates, the slot is 4 voxels deep in z between free-slip
+// walls (a 2-D slot). Gravity is raised to 98.1 m/s² so that h is ~1 mm and the column
+// settles within tens of milliseconds (Jurin's law holds for any g).
+#include "drop_util.h"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace capillary {
+namespace {
+
+constexpr double kSigma = 0.072, kRho = 1000, kG = 98.1;
+
+struct Rise { double column = 0, outside = 0; };
+
+// Mean surface height (m) over the cell columns with centres in [x0, x1], from the
+// highest φf crossing of each column (the liquid below it).
+double meanSurfaceHeight(const Simulation& sim, double x0, double x1) {
+    const GridGeometry& g = sim.geometry();
+    auto acc = sim.fluidSdf().getConstAccessor();
+    double sum = 0;
+    int n = 0;
+    for (int i = 0; i < g.cells()[0]; ++i) {
+        const double x = g.cellCenter(openvdb::Coord(i, 0, 0))[0];
+        if (x < x0 || x > x1) continue;
+        for (int k = 0; k < g.cells()[2]; ++k) {
+            for (int j = g.cells()[1] - 2; j >= 0; --j) {
+                const double a = acc.getValue(openvdb::Coord(i, j, k));
+                const double b = acc.getValue(openvdb::Coord(i, j + 1, k));
+                if (a < 0 && b >= 0) {
+                    sum += g.cellCenter(openvdb::Coord(i, j, k))[1] + g.dx() * a / (a - b);
+                    ++n;
+                    break;
+                }
+            }
+        }
+    }
+    return n ? sum / n : std::nan("");
+}
+
+Rise riseBetweenPlates(double theta, double gap, double cellsAcrossGap, double end, double window) {
+    const double dx = gap / cellsAcrossGap;
+    const double half = 0.5 * gap, plate = 3 * dx, width = 0.006;
+    const std::string yaml = fmt::format(R"(
+domain: {{min: [0, 0, 0], max: [{0}, 0.0035, {1}], dx: {2}, walls: free_slip}}
+time: {{end: 1.0, fps: 1000}}
+gravity: [0, {3}, 0]
+fluid:
+  surface_tension: {4}
+  bodies:
+    - box: {{min: [0, 0, 0], max: [{0}, 0.001, {1}]}}
+colliders:
+  - box: {{min: [{5}, 0.0004, -0.001], max: [{6}, 0.004, {7}], contact_angle: {8}}}
+)",
+                                         width, 4 * dx, dx, -kG, kSigma, half, half + plate,
+                                         4 * dx + 0.001, theta);
+    Simulation sim(test::sceneFrom(yaml));
+    Rise r;
+    int n = 0;
+    double nextPrint = 0;
+    test::runUntil(sim, end, [&](const SubstepStats& s) {
+        const double column = meanSurfaceHeight(sim, 0, half);
+        const double outside = meanSurfaceHeight(sim, width - 0.0015, width);
+        if (s.time >= nextPrint) {
+            std::printf("  t %.3f  column %.3f mm  outside %.3f mm  rise %.3f mm\n", s.time,
+                        column * 1e3, outside * 1e3, (column - outside) * 1e3);
+            nextPrint += 0.005;
+        }
+        if (s.time < end - window) return;
+        r.column += column;
+        r.outside += outside;
+        ++n;
+    });
+    r.column /= n;
+    r.outside /= n;
+    return r;
+}
+
+// A study, not part of the suite (8 minutes on the loaded 2-core machine): the column
+// overshoots and sloshes with the reservoir (inviscid, 40 ms: rise 0.39 → 1.88 → 0.99 mm)
+// and has not settled; the time mean over 20–40 ms reads +44.8% of Jurin's height.
+// The issue's 5% is NOT met; next: water's viscosity and a longer run to let it settle.
+// CAPILLARY_RISE_STUDY=1 runs it.
+TEST(CapillaryRise, JurinHeightBetweenPlates) {
+    if (!std::getenv("CAPILLARY_RISE_STUDY")) GTEST_SKIP() << "set CAPILLARY_RISE_STUDY=1";
+    const double theta = 45, gap = 0.001;
+    const double jurin = 2 * kSigma * std::cos(theta * M_PI / 180) / (kRho * kG * gap);
+    const Rise r = riseBetweenPlates(theta, gap, 10, 0.04, 0.02);
+    const double h = r.column - r.outside;
+    std::printf("capillary rise theta %.0f deg, gap %.1f mm, 10 cells across: mean column %.3f mm "
+                "above the reservoir (Jurin %.3f mm, %+.1f%%)\n",
+                theta, gap * 1e3, h * 1e3, jurin * 1e3, 100 * (h / jurin - 1));
+    EXPECT_NEAR(h, jurin, 0.05 * jurin);
+}
+
+}  // namespace
+}  // namespace capillary
