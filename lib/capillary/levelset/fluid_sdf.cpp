@@ -18,6 +18,37 @@ struct PositionList {
     size_t size() const { return p.size(); }
     void getPos(size_t n, openvdb::Vec3R& xyz) const { xyz = p[n]; }
 };
+
+// The ghost image of a particle at x beyond the wetting collider nearest it (header):
+// mirrored, and sheared by 2 φs cot θ along the wall towards the dry side, the direction
+// from `previous` (the last substep's φf) where its tangential gradient is clear.
+// False when x is not within `reach` of a collider with a contact angle.
+bool wettingGhost(const GridGeometry& g, const SolidSet& solids, const openvdb::FloatGrid* previous,
+                  const openvdb::Vec3d& x, double reach, openvdb::Vec3d* ghost) {
+    const double phiS = solids.phi(x);
+    if (phiS >= reach || phiS < 0) return false;
+    const double theta = solids.contactAngle(x);
+    if (std::isnan(theta)) return false;
+    const double dx = g.dx();
+    const openvdb::Vec3d n = solids.normal(x, 0.5 * dx);
+    *ghost = x - 2 * phiS * n;
+    if (!previous) return true;
+    auto acc = previous->getConstUnsafeAccessor();
+    openvdb::Vec3d grad;
+    for (int a = 0; a < 3; ++a) {
+        openvdb::Vec3d e(0.0);
+        e[a] = 0.5 * dx;
+        grad[a] = (openvdb::tools::BoxSampler::sample(acc, g.worldToIndex(x + e)) -
+                   openvdb::tools::BoxSampler::sample(acc, g.worldToIndex(x - e))) / dx;
+    }
+    const openvdb::Vec3d gt = grad - grad.dot(n) * n;
+    if (gt.length() <= 0.5) return true;
+    // cot θ, the shear per unit height; at most 2R along the wall (θ → 0).
+    const double cot = std::cos(theta) / std::max(std::sin(theta), 1e-6);
+    const double shift = std::clamp(2 * phiS * cot, -2 * reach, 2 * reach);
+    *ghost += shift * gt / gt.length();
+    return true;
+}
 }  // namespace
 
 openvdb::points::PointDataGrid::Ptr makePointDataGrid(const GridGeometry& g,
@@ -70,33 +101,13 @@ openvdb::FloatGrid::Ptr buildFluidSdf(const GridGeometry& g, const Particles& pa
         }
     }
     // Mirror images across the colliders that have a contact angle (see the header).
+    // (The images across the domain walls get theirs too: corners stay symmetric.)
     if (wettable) {
         const size_t n = mirrored.position.size();
         for (size_t i = 0; i < n; ++i) {
-            const openvdb::Vec3d x(mirrored.position[i]);
-            const double phiS = wettable->phi(x);
-            if (phiS >= reach || phiS < 0 || std::isnan(wettable->contactAngle(x))) continue;
-            const openvdb::Vec3d n = wettable->normal(x, 0.5 * dx);
-            openvdb::Vec3d m = x - 2 * phiS * n;
-            if (previous) {
-                auto acc = previous->getConstUnsafeAccessor();
-                openvdb::Vec3d grad;
-                for (int a = 0; a < 3; ++a) {
-                    openvdb::Vec3d e(0.0);
-                    e[a] = 0.5 * dx;
-                    grad[a] = (openvdb::tools::BoxSampler::sample(acc, g.worldToIndex(x + e)) -
-                               openvdb::tools::BoxSampler::sample(acc, g.worldToIndex(x - e))) / dx;
-                }
-                const openvdb::Vec3d gt = grad - grad.dot(n) * n;
-                const double theta = wettable->contactAngle(x);
-                if (gt.length() > 0.5) {
-                    // cot θ, the shear per unit height; at most 2R along the wall (θ → 0).
-                    const double cot = std::cos(theta) / std::max(std::sin(theta), 1e-6);
-                    const double shift = std::clamp(2 * phiS * cot, -2 * reach, 2 * reach);
-                    m += shift * gt / gt.length();
-                }
-            }
-            mirrored.position.push_back(openvdb::Vec3f(m));
+            openvdb::Vec3d ghost;
+            if (wettingGhost(g, *wettable, previous, openvdb::Vec3d(mirrored.position[i]), reach, &ghost))
+                mirrored.position.push_back(openvdb::Vec3f(ghost));
         }
     }
     auto points = makePointDataGrid(g, mirrored, /*withVelocity=*/false);
