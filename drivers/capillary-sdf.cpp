@@ -141,8 +141,10 @@ int main(int argc, char** argv) {
             where->tree().denseFill(openvdb::CoordBBox(lo, hi), true, true);
         }
         capillary::BandStats stats;
-        openvdb::Vec3fGrid::Ptr velocity;
-        openvdb::FloatGrid::Ptr phi = sdf.buildBand(*transform, band, where.get(), &stats, &pointVelocity, &velocity);
+        capillary::SurfaceFields fields;
+        fields.pointVelocity = &pointVelocity;
+        openvdb::FloatGrid::Ptr phi = sdf.buildBand(*transform, band, where.get(), &stats, &fields);
+        openvdb::Vec3fGrid::Ptr velocity = fields.velocity;
         phi->setName("collider");
         if (!quiet)
             fmt::print(stderr,

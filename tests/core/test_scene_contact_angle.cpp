@@ -44,5 +44,60 @@ TEST(SceneContactAngle, RejectsAnglesOutsideZeroToHundredEighty) {
                        "test.yaml:3: fluid.contact_extrapolation.depth", "0");
 }
 
+
+TEST(SceneContactAngle, ReadsRegionsAndTheVertexFile) {
+    const Scene s = loadSceneFromString(test::kDomain + R"(colliders:
+  - box:
+      min: [0, 0, 0]
+      max: [1, 0.2, 1]
+      contact_angle: 80
+      contact_angle_regions:
+        - sphere: {center: [0.5, 0.2, 0.5], radius: 0.1, contact_angle: 20}
+        - box: {min: [0, 0, 0], max: [0.3, 0.3, 0.3], contact_angle: 110}
+  - mesh: {file: head.off, contact_angle: 45, contact_angle_vertices: angles/head.txt}
+)",
+                                        "cases/face/scene.yaml");
+    ASSERT_EQ(s.colliders.size(), 2u);
+    const auto& r = s.colliders[0].contactAngleRegions;
+    ASSERT_EQ(r.size(), 2u);
+    EXPECT_EQ(r[0].name, "colliders[0].box.contact_angle_regions[0].sphere");
+    EXPECT_EQ(r[0].shape.kind, ShapeKind::Sphere);
+    EXPECT_EQ(r[0].degrees, 20.0);
+    EXPECT_EQ(r[1].shape.kind, ShapeKind::Box);
+    EXPECT_EQ(r[1].degrees, 110.0);
+    EXPECT_TRUE(s.colliders[0].contactAngleVertices.empty());
+    EXPECT_EQ(s.colliders[1].contactAngleVertices, "cases/face/angles/head.txt");  // relative to the scene
+}
+
+TEST(SceneContactAngle, RejectsRegionsWithoutTheirAngleOrTheCollidersAngle) {
+    EXPECT_SCENE_ERROR(test::kDomain + R"(colliders:
+  - box: {min: [0, 0, 0], max: [1, 0.2, 1],
+          contact_angle_regions: [{sphere: {center: [0, 0, 0], radius: 0.1, contact_angle: 20}}]}
+)",
+                       "colliders[0].box.contact_angle_regions", "expected the collider's contact_angle too");
+    EXPECT_SCENE_ERROR(test::kDomain + R"(colliders:
+  - box: {min: [0, 0, 0], max: [1, 0.2, 1], contact_angle: 90,
+          contact_angle_regions: [{sphere: {center: [0, 0, 0], radius: 0.1}}]}
+)",
+                       "colliders[0].box.contact_angle_regions[0].sphere", "contact_angle");
+    EXPECT_SCENE_ERROR(test::kDomain + R"(colliders:
+  - box: {min: [0, 0, 0], max: [1, 0.2, 1], contact_angle: 90,
+          contact_angle_regions: [{box: {min: [0, 0, 0], max: [0.1, 0.1, 0.1], contact_angle: 200}}]}
+)",
+                       "colliders[0].box.contact_angle_regions[0].box.contact_angle", "200");
+    EXPECT_SCENE_ERROR(test::kDomain + R"(colliders:
+  - box: {min: [0, 0, 0], max: [1, 0.2, 1], contact_angle: 90,
+          contact_angle_regions: [{box: {min: [0, 0, 0], max: [-0.1, 0.1, 0.1], contact_angle: 20}}]}
+)",
+                       "colliders[0].box.contact_angle_regions[0].box", "max > min");
+    // A vertex file is a mesh's: a box has no vertices.
+    EXPECT_SCENE_ERROR(test::kDomain + R"(colliders:
+  - box: {min: [0, 0, 0], max: [1, 0.2, 1], contact_angle: 90, contact_angle_vertices: a.txt}
+)",
+                       "colliders[0].box", "contact_angle_vertices");
+    EXPECT_SCENE_ERROR(test::kDomain + "colliders:\n  - mesh: {file: head.off, contact_angle_vertices: a.txt}\n",
+                       "colliders[0].mesh.contact_angle_vertices", "expected the collider's contact_angle too");
+}
+
 }  // namespace
 }  // namespace capillary

@@ -126,7 +126,10 @@ MovingBand movingBand(const ColliderMotion& m, double t, double dt, const openvd
     MovingBand b;
     b.sdf = std::make_unique<capillary::MeshSdf>(m.meshAt(t + dt));
     const auto pv = forwardVelocity(m, t, dt);
-    b.phi = b.sdf->buildBand(xform, 3.0, nullptr, &b.stats, &pv, &b.velocity);
+    capillary::SurfaceFields f;
+    f.pointVelocity = &pv;
+    b.phi = b.sdf->buildBand(xform, 3.0, nullptr, &b.stats, &f);
+    b.velocity = f.velocity;
     return b;
 }
 
@@ -242,7 +245,10 @@ TEST(ColliderMotion, BandVelocityOfTranslatingSphereIsTheTranslationVelocity) {
         where->tree().denseFill(openvdb::CoordBBox(openvdb::Coord(25, -5, -5), openvdb::Coord(35, 5, 5)), true, true);
         MovingBand local;
         const auto pv = forwardVelocity(*m, t, dt);
-        local.phi = band.sdf->buildBand(*xform, 3.0, where.get(), &local.stats, &pv, &local.velocity);
+        capillary::SurfaceFields f;
+        f.pointVelocity = &pv;
+        local.phi = band.sdf->buildBand(*xform, 3.0, where.get(), &local.stats, &f);
+        local.velocity = f.velocity;
         expectSameActiveVoxels(local);
         auto vacc = band.velocity->getConstAccessor();
         int64_t localDiffer = 0;
@@ -296,7 +302,10 @@ TEST(ColliderMotion, BandVelocityOfRotatingSphereIsOmegaCrossR) {
     {
         tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
         const auto pv = forwardVelocity(m, t, dt);
-        phi1 = band.sdf->buildBand(*xform, 3.0, nullptr, nullptr, &pv, &vel1);
+        capillary::SurfaceFields f;
+        f.pointVelocity = &pv;
+        phi1 = band.sdf->buildBand(*xform, 3.0, nullptr, nullptr, &f);
+        vel1 = f.velocity;
     }
     EXPECT_TRUE(vel1->tree().hasSameTopology(band.velocity->tree()));
     int64_t differ = 0;

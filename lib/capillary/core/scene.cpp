@@ -420,14 +420,19 @@ Shape shape(const std::string& kind, const YAML::Node& n) {
     return s;
 }
 
-// A mesh collider's source; a relative file is taken from the scene file's directory.
-MeshSource meshSource(const YAML::Node& n, const std::string& sceneFile) {
-    MeshSource m;
+// A file named in a scene: a relative path is taken from the scene file's directory.
+std::string relativeToScene(const std::string& path, const std::string& sceneFile) {
     namespace fs = std::filesystem;
-    const fs::path file = n["file"].Scalar();
+    const fs::path file = path;
     const fs::path sceneDir = fs::path(sceneFile).parent_path();
     const bool fromFile = !sceneFile.empty() && sceneFile[0] != '<';
-    m.file = (file.is_relative() && fromFile ? sceneDir / file : file).lexically_normal().string();
+    return (file.is_relative() && fromFile ? sceneDir / file : file).lexically_normal().string();
+}
+
+// A mesh collider's source.
+MeshSource meshSource(const YAML::Node& n, const std::string& sceneFile) {
+    MeshSource m;
+    m.file = relativeToScene(n["file"].Scalar(), sceneFile);
     m.scale = number(n["scale"]);
     m.offset = vec3(n["offset"]);
     if (n["sequence"].IsDefined()) {
@@ -497,6 +502,17 @@ Scene Loader::read(const YAML::Node& r) const {
         c.roughness.bandVoxels = number(kv.second["roughness"]["band_voxels"]);
         if (kv.second["contact_angle"].IsDefined())
             c.contactAngleDegrees = number(kv.second["contact_angle"]);
+        for (const YAML::Node& g : kv.second["contact_angle_regions"]) {
+            const auto rg = *g.begin();
+            Collider::ContactAngleRegion region;
+            region.name = fmt::format("{}.contact_angle_regions[{}].{}", c.name, c.contactAngleRegions.size(),
+                                      rg.first.Scalar());
+            region.shape = shape(rg.first.Scalar(), rg.second);
+            region.degrees = number(rg.second["contact_angle"]);
+            c.contactAngleRegions.push_back(region);
+        }
+        if (kv.second["contact_angle_vertices"].IsDefined())
+            c.contactAngleVertices = relativeToScene(kv.second["contact_angle_vertices"].Scalar(), source_);
         s.colliders.push_back(c);
     }
     const YAML::Node v = r["solver"];
@@ -599,6 +615,13 @@ void Loader::check(Scene& s) const {
                                           str(s.domain.min), str(s.domain.max)));
     }
     for (Collider& c : s.colliders) {
+        for (const Collider::ContactAngleRegion& r : c.contactAngleRegions)
+            if (r.shape.kind == ShapeKind::Box) checkBox(r.name, r.shape.min, r.shape.max, "");
+        if ((!c.contactAngleRegions.empty() || !c.contactAngleVertices.empty()) && !c.contactAngleDegrees)
+            fail(loc(c.name + (c.contactAngleRegions.empty() ? ".contact_angle_vertices"
+                                                              : ".contact_angle_regions")),
+                 "expected the collider's contact_angle too: it holds wherever no region or vertex value "
+                 "does (add e.g. contact_angle: 90)");
         if (c.isMesh) {
             checkMeshSource(c);
             continue;

@@ -48,7 +48,12 @@
 //                    pivot: [..] m = [0,0,0]}   (sequence or keyframes, not both)
 //       each shape may add roughness: {viscosity_multiplier: = 1, band_voxels: cells = 1}
 //       (μ × multiplier within the band of the surface: the talk's 10× in one voxel)
-//       and contact_angle: deg in [0, 180] (absent: no extrapolation into this solid)
+//       and contact_angle: deg in [0, 180] (absent: no extrapolation into this solid),
+//       varied over the surface by contact_angle_regions: [{box: {min, max, contact_angle}}
+//       | {sphere: {center, radius, contact_angle}}] (the first region holding a surface
+//       point wins; a mesh's regions hold its rest points, so they move with the skin)
+//       and, for meshes, contact_angle_vertices: path (one angle in deg per file vertex,
+//       overriding both); see geometry/wetting.h
 //   solver:
 //     transfer: apic | flip = apic
 //     flip_ratio: [0,1] = 0.95        (FLIP/PIC blend; only with transfer: flip)
@@ -143,8 +148,16 @@ struct Collider {
     // μ × viscosityMultiplier within bandVoxels·dx of the surface (and inside it).
     struct Roughness { double viscosityMultiplier = 1; double bandVoxels = 1; } roughness;
     // Static contact angle through the liquid, 0–180°; absent: φf is not extrapolated into
-    // this collider (the talk's hydrophobic 180° look).
+    // this collider (the talk's hydrophobic 180° look). With regions or a vertex file it is
+    // the value of the surface neither covers (geometry/wetting.h).
     std::optional<double> contactAngleDegrees;
+    struct ContactAngleRegion {
+        std::string name;              // "colliders[i].<shape>.contact_angle_regions[j].<shape>"
+        Shape shape;                   // Box or Sphere; meshes: in rest coordinates
+        double degrees = 90;
+    };
+    std::vector<ContactAngleRegion> contactAngleRegions;  // the first holding a point wins
+    std::string contactAngleVertices;  // mesh only: one angle (deg) per file vertex; "" none
 };
 
 enum class Transfer { Apic, Flip };

@@ -57,6 +57,25 @@ std::vector<Key> declare() {
               "static contact angle of water on this collider, through the liquid (0 wets "
               "fully, 90 neutral, above 90 hydrophobic); absent: no extrapolation into the "
               "solid, which reads as strongly hydrophobic (the talk's Fig. 2a)"),
+            k(shape + ".contact_angle_regions", T::List, "", opt, "", kAny,
+              "parts of the surface with their own contact angle (lips, hair); each element "
+              "has one shape key: box | sphere; the first region holding a surface point "
+              "wins, contact_angle holds elsewhere (meshes: regions hold rest points, "
+              "scale*file+offset before any motion, so they move with the skin)"),
+            k(shape + ".contact_angle_regions[].box", T::Map, "", opt, "", kAny,
+              "the surface inside an axis-aligned box"),
+            k(shape + ".contact_angle_regions[].box.min", T::Vec3, "m", req, "", kAny, "lower corner"),
+            k(shape + ".contact_angle_regions[].box.max", T::Vec3, "m", req, "", kAny,
+              "upper corner; > min on each axis"),
+            k(shape + ".contact_angle_regions[].box.contact_angle", T::Number, "deg", req, "",
+              Range{0, 180}, "contact angle of the surface inside the box"),
+            k(shape + ".contact_angle_regions[].sphere", T::Map, "", opt, "", kAny,
+              "the surface inside a ball"),
+            k(shape + ".contact_angle_regions[].sphere.center", T::Vec3, "m", req, "", kAny, "centre"),
+            k(shape + ".contact_angle_regions[].sphere.radius", T::Number, "m", req, "", kPositive,
+              "radius"),
+            k(shape + ".contact_angle_regions[].sphere.contact_angle", T::Number, "deg", req, "",
+              Range{0, 180}, "contact angle of the surface inside the ball"),
         };
     };
     std::vector<Key> v = {
@@ -202,6 +221,13 @@ std::vector<Key> declare() {
     });
     add(roughness("colliders[].mesh"));
     add(wetting("colliders[].mesh"));
+    add({
+        k("colliders[].mesh.contact_angle_vertices", T::String, "", opt, "", kAny,
+          "a text file (relative to the scene file) of one contact angle in deg per vertex "
+          "of the mesh file, in its order ('#' starts a comment); interpolated over each "
+          "triangle, it overrides contact_angle and the regions (a sequence: per vertex of "
+          "every frame)"),
+    });
     add({
         k("solver", T::Map, "", opt, "", kAny, "numerical parameters"),
         k("solver.transfer", T::Enum, "", opt, "apic", kAny, "particle/grid velocity transfer"),

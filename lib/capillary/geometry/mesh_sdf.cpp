@@ -177,42 +177,49 @@ double MeshSdf::signedDistance(const Vec3d& x) const { return impl_->query(x, nu
 
 namespace {
 
-// The optional solid-velocity arguments of buildBand: both or neither, one finite
-// velocity per mesh point.
-void checkPointVelocity(const TriangleMesh& mesh, const std::vector<Vec3d>* pointVelocity,
-                        const openvdb::Vec3fGrid::Ptr* velocity) {
-    CAPILLARY_REQUIRE((pointVelocity == nullptr) == (velocity == nullptr), mesh.source,
-                      "buildBand: give both the point velocities and the velocity grid, or neither");
-    if (!pointVelocity) return;
-    CAPILLARY_REQUIRE(pointVelocity->size() == mesh.points.size(), mesh.source,
-                      fmt::format("buildBand: {} point velocities for {} mesh points", pointVelocity->size(),
-                                  mesh.points.size()));
-    for (size_t i = 0; i < pointVelocity->size(); ++i) {
-        const Vec3d& v = (*pointVelocity)[i];
-        CAPILLARY_REQUIRE(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]), mesh.source,
-                          fmt::format("buildBand: point {} has a non-finite velocity ({}, {}, {})", i, v[0],
-                                      v[1], v[2]));
+// The per-point fields of buildBand: one finite value per mesh point.
+void checkSurfaceFields(const TriangleMesh& mesh, const SurfaceFields* fields) {
+    if (!fields) return;
+    auto checkCount = [&](size_t n, const char* what) {
+        CAPILLARY_REQUIRE(n == mesh.points.size(), mesh.source,
+                          fmt::format("buildBand: {} point {} for {} mesh points", n, what, mesh.points.size()));
+    };
+    if (const auto* pv = fields->pointVelocity) {
+        checkCount(pv->size(), "velocities");
+        for (size_t i = 0; i < pv->size(); ++i) {
+            const Vec3d& v = (*pv)[i];
+            CAPILLARY_REQUIRE(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]), mesh.source,
+                              fmt::format("buildBand: point {} has a non-finite velocity ({}, {}, {})", i, v[0],
+                                          v[1], v[2]));
+        }
+    }
+    if (const auto* pa = fields->pointContactAngle) {
+        checkCount(pa->size(), "contact angles");
+        for (size_t i = 0; i < pa->size(); ++i)
+            CAPILLARY_REQUIRE(std::isfinite((*pa)[i]), mesh.source,
+                              fmt::format("buildBand: point {} has a non-finite contact angle", i));
     }
 }
 
-// The surface velocity at a closest point: the corners' velocities weighted by its
-// barycentrics (linear over the triangle, as the points move).
-openvdb::Vec3f surfaceVelocity(const TriangleMesh& mesh, const std::vector<Vec3d>& pointVelocity,
-                               const ClosestPoint& c) {
+// A per-point value at a closest point: the corners' values weighted by its barycentrics
+// (linear over the triangle, as the points move).
+template <typename T>
+T atSurfacePoint(const TriangleMesh& mesh, const std::vector<T>& pointValue, const ClosestPoint& c) {
     const auto& t = mesh.triangles[size_t(c.triangle)];
     const Vec3d& b = c.barycentric;
-    return openvdb::Vec3f(b[0] * pointVelocity[t[0]] + b[1] * pointVelocity[t[1]] + b[2] * pointVelocity[t[2]]);
+    return b[0] * pointValue[t[0]] + b[1] * pointValue[t[1]] + b[2] * pointValue[t[2]];
 }
 
 }  // namespace
 
 openvdb::FloatGrid::Ptr MeshSdf::buildBand(const openvdb::math::Transform& transform, double halfWidthVoxels,
                                            const openvdb::MaskGrid* where, BandStats* stats,
-                                           const std::vector<Vec3d>* pointVelocity,
-                                           openvdb::Vec3fGrid::Ptr* velocity) const {
+                                           SurfaceFields* fields) const {
     const auto t0 = std::chrono::steady_clock::now();
     const Impl& m = *impl_;
-    checkPointVelocity(m.mesh, pointVelocity, velocity);
+    checkSurfaceFields(m.mesh, fields);
+    const std::vector<Vec3d>* pointVelocity = fields ? fields->pointVelocity : nullptr;
+    const std::vector<double>* pointAngle = fields ? fields->pointContactAngle : nullptr;
     CAPILLARY_REQUIRE(transform.isLinear() && transform.hasUniformScale(), m.mesh.source,
                       "the SDF grid needs a uniform linear transform");
     CAPILLARY_REQUIRE(halfWidthVoxels >= 1, m.mesh.source,
@@ -280,16 +287,25 @@ openvdb::FloatGrid::Ptr MeshSdf::buildBand(const openvdb::math::Transform& trans
     std::atomic<int64_t> skipped{0}, queries{0}, rimCut{0};
     const double halfDiagonal = 3.5 * std::sqrt(3.0) * dx;
     openvdb::tree::LeafManager<FloatTree> leaves(tree);
-    // The solid velocity: a leaf for each of φ's leaves that gets an active voxel, made
+    // The surface fields: a leaf for each of φ's leaves that gets an active voxel, made
     // by the pass that fills it and added to the tree afterwards (one thread).
     using VelocityLeaf = openvdb::Vec3fTree::LeafNodeType;
-    std::vector<std::unique_ptr<VelocityLeaf>> velocityLeaves(velocity ? leaves.leafCount() : 0);
+    std::vector<std::unique_ptr<VelocityLeaf>> velocityLeaves(pointVelocity ? leaves.leafCount() : 0);
+    std::vector<std::unique_ptr<LeafT>> angleLeaves(pointAngle ? leaves.leafCount() : 0);
+    const float angleBackground = fields ? float(fields->contactAngleBackground) : 0.f;
     leaves.foreach([&](LeafT& leaf, size_t leafIndex) {
         const openvdb::Coord o = leaf.origin();
-        auto setVelocity = [&](openvdb::Index n, const ClosestPoint& c) {
-            auto& vl = velocityLeaves[leafIndex];
-            if (!vl) vl = std::make_unique<VelocityLeaf>(o, openvdb::Vec3f(0.0f), false);
-            vl->setValueOn(n, surfaceVelocity(m.mesh, *pointVelocity, c));
+        auto setFields = [&](openvdb::Index n, const ClosestPoint& c) {
+            if (pointVelocity) {
+                auto& vl = velocityLeaves[leafIndex];
+                if (!vl) vl = std::make_unique<VelocityLeaf>(o, openvdb::Vec3f(0.0f), false);
+                vl->setValueOn(n, openvdb::Vec3f(atSurfacePoint(m.mesh, *pointVelocity, c)));
+            }
+            if (pointAngle) {
+                auto& al = angleLeaves[leafIndex];
+                if (!al) al = std::make_unique<LeafT>(o, angleBackground, false);
+                al->setValueOn(n, float(atSurfacePoint(m.mesh, *pointAngle, c)));
+            }
         };
         const Impl::Query centre = m.query(transform.indexToWorld(o.asVec3d() + Vec3d(3.5)), nullptr);
         int64_t nq = 1, ncut = 0;
@@ -337,7 +353,7 @@ openvdb::FloatGrid::Ptr MeshSdf::buildBand(const openvdb::math::Transform& trans
                 leaf.setValueOff(n, phi < 0 ? -background : background);
             } else {
                 leaf.setValueOn(n, phi);
-                if (velocity) setVelocity(n, q.c);
+                if (fields) setFields(n, q.c);
             }
         }
         queries.fetch_add(nq, std::memory_order_relaxed);
@@ -349,15 +365,23 @@ openvdb::FloatGrid::Ptr MeshSdf::buildBand(const openvdb::math::Transform& trans
     // 4. Signs of the inactive values between the leaves, and tiles for empty leaves.
     openvdb::tools::signedFloodFill(tree);
     openvdb::tools::pruneLevelSet(tree);
-    if (velocity) {
-        // The leaves with an active voxel are the ones pruneLevelSet kept in φ, so both
-        // grids have the same topology.
+    // The leaves with an active voxel are the ones pruneLevelSet kept in φ, so the field
+    // grids have φ's topology.
+    if (pointVelocity) {
         auto solidVelocity = openvdb::Vec3fGrid::create(openvdb::Vec3f(0.0f));
         solidVelocity->setTransform(transform.copy());
         solidVelocity->setVectorType(openvdb::VEC_CONTRAVARIANT_ABSOLUTE);
         for (auto& vl : velocityLeaves)
             if (vl) solidVelocity->tree().addLeaf(vl.release());
-        *velocity = solidVelocity;
+        fields->velocity = solidVelocity;
+    }
+    if (pointAngle) {
+        auto angle = openvdb::FloatGrid::create(angleBackground);
+        angle->setTransform(transform.copy());
+        angle->setName("contact_angle");
+        for (auto& al : angleLeaves)
+            if (al) angle->tree().addLeaf(al.release());
+        fields->contactAngle = angle;
     }
 
     if (stats) {

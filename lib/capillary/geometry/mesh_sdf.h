@@ -6,8 +6,8 @@
 //   ClosestPoint c = sdf.closestPoint(x);                  // triangle, barycentrics, point
 //   FloatGrid::Ptr band = sdf.buildBand(*geometry.transform(), 3.0);          // full band
 //   FloatGrid::Ptr local = sdf.buildBand(*geometry.transform(), 3.0, &fluid); // near fluid
-//   Vec3fGrid::Ptr us;                                     // and the solid's velocity on it
-//   FloatGrid::Ptr moving = sdf.buildBand(xform, 3.0, &fluid, nullptr, &pointVelocity, &us);
+//   SurfaceFields f; f.pointVelocity = &pointVelocity;     // and the solid's velocity on it
+//   FloatGrid::Ptr moving = sdf.buildBand(xform, 3.0, &fluid, nullptr, &f);   // f.velocity
 //
 // Distance: to the closest point of the mesh, found by a CGAL AABB tree over the
 // triangles (Epick kernel, distance queries accelerated by its k-d tree).
@@ -41,15 +41,17 @@
 // one query for its sign), so signs hold throughout it. Outside it the grid holds
 // ±background with signs from signedFloodFill, which a partial band cannot be trusted
 // for.
-// Solid velocity (optional, DESIGN stage 1): given one velocity per mesh point (m/s),
-// `*velocity` becomes a Vec3fGrid on the same transform, background 0, active exactly on
-// φ's active voxels, holding Σ_k b_k·pointVelocity[corner_k] with b the barycentrics of
-// that voxel's closest point — the velocity of the surface point the voxel's φ measures
-// to, from the query φ already made (no extra queries; the cost is a few flops and the
-// grid's memory). With the mesh at t + dt and pointVelocity = (x(t + dt) − x(t))/dt
-// (forward differencing, ColliderMotion) the velocity interpolates linearly over each
-// triangle exactly as the points moved, so the boundary condition and the motion agree.
-// Give both pointers or neither (one alone is an error).
+// Surface fields (optional, `fields`): values given per mesh point are carried onto
+// grids on the same transform, active exactly on φ's active voxels, holding
+// Σ_k b_k·value[corner_k] with b the barycentrics of that voxel's closest point — the
+// value at the surface point the voxel's φ measures to, from the query φ already made (no
+// extra queries; a few flops and the grids' memory).
+//  * Solid velocity (DESIGN stage 1): pointVelocity (m/s) gives `velocity`, background 0.
+//    With the mesh at t + dt and pointVelocity = (x(t + dt) − x(t))/dt (forward
+//    differencing, ColliderMotion) the velocity interpolates linearly over each triangle
+//    exactly as the points moved, so the boundary condition and the motion agree.
+//  * Contact angle (DESIGN stage 4, geometry/wetting.h): pointContactAngle (radians) gives
+//    `contactAngle`, background contactAngleBackground (the collider's own angle).
 #pragma once
 
 #include "capillary/geometry/triangle_mesh.h"
@@ -67,6 +69,14 @@ struct ClosestPoint {
     openvdb::Vec3d point{0.0};         // world position, = Σ barycentric_k · corner_k
     double distance = 0;               // |x − point|
     bool onBorder = false;             // point lies on a border edge or vertex (open mesh)
+};
+
+struct SurfaceFields {
+    const std::vector<openvdb::Vec3d>* pointVelocity = nullptr;  // in: m/s per mesh point
+    const std::vector<double>* pointContactAngle = nullptr;      // in: radians per mesh point
+    double contactAngleBackground = 0;                           // in: radians
+    openvdb::Vec3fGrid::Ptr velocity;                            // out, if pointVelocity
+    openvdb::FloatGrid::Ptr contactAngle;                        // out, if pointContactAngle
 };
 
 struct BandStats {
@@ -90,9 +100,7 @@ public:
 
     openvdb::FloatGrid::Ptr buildBand(const openvdb::math::Transform& transform, double halfWidthVoxels,
                                       const openvdb::MaskGrid* where = nullptr,
-                                      BandStats* stats = nullptr,
-                                      const std::vector<openvdb::Vec3d>* pointVelocity = nullptr,
-                                      openvdb::Vec3fGrid::Ptr* velocity = nullptr) const;
+                                      BandStats* stats = nullptr, SurfaceFields* fields = nullptr) const;
 
 private:
     struct Impl;

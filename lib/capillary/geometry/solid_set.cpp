@@ -3,6 +3,7 @@
 #include "capillary/geometry/analytic_shape.h"
 #include "capillary/geometry/collider_motion.h"
 #include "capillary/geometry/mesh_sdf.h"
+#include "capillary/geometry/wetting.h"
 
 #include <openvdb/tools/Interpolation.h>
 #include <openvdb/tools/Morphology.h>
@@ -21,6 +22,19 @@ struct SolidSet::Solid {
     openvdb::MaskGrid::Ptr covered;          // a static mesh: where `phi` is valid
     openvdb::FloatGrid::Ptr phi;             // mesh colliders: φs near the fluid
     openvdb::Vec3fGrid::Ptr velocity;        // mesh colliders that move: u_s on φ's voxels
+    std::vector<double> pointContactAngle;   // meshes whose angle varies: radians per point
+    openvdb::FloatGrid::Ptr contactAngle;    // ... carried onto φ's voxels
+
+    // The surface fields buildBand carries for this collider (mesh_sdf.h).
+    SurfaceFields fields(const std::vector<openvdb::Vec3d>* pointVelocity) const {
+        SurfaceFields f;
+        f.pointVelocity = pointVelocity;
+        if (!pointContactAngle.empty()) {
+            f.pointContactAngle = &pointContactAngle;
+            f.contactAngleBackground = *collider.contactAngleDegrees * M_PI / 180.0;
+        }
+        return f;
+    }
 };
 
 namespace {
@@ -47,6 +61,7 @@ SolidSet::SolidSet(const std::vector<Collider>& colliders, const GridGeometry& g
         if (c.isMesh) {
             s->motion = std::make_unique<ColliderMotion>(c.mesh, c.name);
             checkPlausibleSize(s->motion->mesh(), geometry.dx());
+            if (hasVaryingContactAngle(c)) s->pointContactAngle = vertexContactAngles(c, s->motion->mesh());
         }
         solids_.push_back(std::move(s));
     }
@@ -73,7 +88,9 @@ void SolidSet::moveStatic(Solid& s, const openvdb::MaskGrid& where) {
     region->tree().topologyUnion(where.tree());
     openvdb::tools::dilateActiveValues(region->tree(), kStaticMarginVoxels, openvdb::tools::NN_FACE_EDGE_VERTEX,
                                        openvdb::tools::EXPAND_TILES);
-    s.phi = s.staticSdf->buildBand(*geometry_.transform(), s.bandVoxels, region.get());
+    SurfaceFields f = s.fields(nullptr);
+    s.phi = s.staticSdf->buildBand(*geometry_.transform(), s.bandVoxels, region.get(), nullptr, &f);
+    s.contactAngle = f.contactAngle;
     s.covered = region;
 }
 
@@ -92,7 +109,10 @@ void SolidSet::moveTo(double t0, double t1, const openvdb::MaskGrid& where) {
         std::vector<openvdb::Vec3d> pointVelocity(p0.size());
         for (size_t i = 0; i < p0.size(); ++i) pointVelocity[i] = (m1.points[i] - p0[i]) / (t1 - t0);
         const MeshSdf sdf(std::move(m1));
-        s.phi = sdf.buildBand(transform, s.bandVoxels, &where, nullptr, &pointVelocity, &s.velocity);
+        SurfaceFields f = s.fields(&pointVelocity);
+        s.phi = sdf.buildBand(transform, s.bandVoxels, &where, nullptr, &f);
+        s.velocity = f.velocity;
+        s.contactAngle = f.contactAngle;
     }
 }
 
@@ -167,8 +187,18 @@ double SolidSet::maxRoughnessMultiplier() const {
 }
 
 double SolidSet::contactAngle(const openvdb::Vec3d& x) const {
-    const Solid* s = nearest(x, nullptr);
+    double phi;
+    const Solid* s = nearest(x, &phi);
     if (!s || !s->collider.contactAngleDegrees) return std::numeric_limits<double>::quiet_NaN();
+    if (s->contactAngle) {
+        auto acc = s->contactAngle->getConstUnsafeAccessor();
+        return openvdb::tools::BoxSampler::sample(acc, geometry_.worldToIndex(x));
+    }
+    if (!s->motion && !s->collider.contactAngleRegions.empty()) {
+        // The surface point nearest x (a box's gradient is exact away from its edges).
+        const openvdb::Vec3d n = signedDistanceGradient(s->collider.shape, x, 0.25 * geometry_.dx());
+        return surfaceContactAngle(s->collider, x - phi * n);
+    }
     return *s->collider.contactAngleDegrees * M_PI / 180.0;
 }
 

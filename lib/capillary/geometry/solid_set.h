@@ -61,8 +61,10 @@ public:
     // holds x; 1 where no band does.
     double roughnessMultiplier(const openvdb::Vec3d& x, double dx) const;
     double maxRoughnessMultiplier() const;
-    // The contact angle (radians) of the collider nearest x (smallest φ), NaN when that
-    // collider has none; and whether any collider has one.
+    // The contact angle (radians) of the collider nearest x (smallest φ) at the surface
+    // point nearest x, NaN when that collider has none (geometry/wetting.h: regions and
+    // vertex values; a mesh's are trilinear samples of its band's contact-angle field);
+    // and whether any collider has one.
     double contactAngle(const openvdb::Vec3d& x) const;
     bool hasContactAngles() const;
 

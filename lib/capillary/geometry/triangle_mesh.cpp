@@ -16,6 +16,8 @@
 #include <cmath>
 #include <fstream>
 #include <filesystem>
+#include <map>
+#include <numeric>
 
 namespace capillary {
 
@@ -142,10 +144,19 @@ TriangleMesh loadTriangleMesh(const std::string& path, double scale, const openv
 
     // 3. Merge duplicate points (exact equality) so faces share corners. Indices of
     // vertices in messages after this point are those of the merged list.
+    const std::vector<Point> filePoints = pts;
     m.mergedDuplicatePoints = int64_t(PMP::merge_duplicate_points_in_polygon_soup(pts, polys));
+    m.pointOfFileVertex.resize(filePoints.size());
     if (m.mergedDuplicatePoints > 0) {
         m.points.clear();
-        for (const auto& p : pts) m.points.push_back(scale * openvdb::Vec3d(p.x(), p.y(), p.z()) + offset);
+        std::map<Point, uint32_t> pointAt;
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+            m.points.push_back(scale * openvdb::Vec3d(pts[i].x(), pts[i].y(), pts[i].z()) + offset);
+            pointAt.emplace(pts[i], uint32_t(i));
+        }
+        for (std::size_t v = 0; v < filePoints.size(); ++v) m.pointOfFileVertex[v] = pointAt.at(filePoints[v]);
+    } else {
+        std::iota(m.pointOfFileVertex.begin(), m.pointOfFileVertex.end(), 0u);
     }
 
     // 4. Fan-triangulate; drop zero-area triangles, counted per file face.

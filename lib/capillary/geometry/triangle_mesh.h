@@ -43,6 +43,7 @@ struct TriangleMesh {
     std::vector<openvdb::Vec3d> points;              // world units
     std::vector<std::array<uint32_t, 3>> triangles;  // corners, counter-clockwise seen from outside
     std::vector<int64_t> sourceFace;                 // the file's face index of each triangle
+    std::vector<uint32_t> pointOfFileVertex;         // the point each vertex of the file became
     int64_t removedZeroAreaFaces = 0;
     int64_t mergedDuplicatePoints = 0;
     bool reversedOrientation = false;  // the file's faces were wound inward and got reversed
