@@ -150,6 +150,7 @@ TEST(Wetting, BadVertexFilesAreNamedWithTheLine) {
 
     // Through the scene: the count is that of the mesh file (8 vertices).
     message = meshtest::errorOf([&] { movedSolids(plateScene("contact_angle: 60, contact_angle_vertices: " + count), 0, 0); });
+    EXPECT_NE(message.find("colliders[0].mesh.contact_angle_vertices: " + count), std::string::npos);
     EXPECT_NE(message.find("(8), found 3"), std::string::npos);
 }
 

@@ -32,7 +32,12 @@ std::vector<double> vertexContactAngles(const Collider& c, const TriangleMesh& r
     std::vector<double> angle(rest.points.size());
     for (size_t i = 0; i < angle.size(); ++i) angle[i] = surfaceContactAngle(c, rest.points[i]);
     if (c.contactAngleVertices.empty()) return angle;
-    const std::vector<double> fileAngle = readVertexContactAngles(c.contactAngleVertices, rest.pointOfFileVertex.size());
+    std::vector<double> fileAngle;
+    try {
+        fileAngle = readVertexContactAngles(c.contactAngleVertices, rest.pointOfFileVertex.size());
+    } catch (const Error& e) {  // name the scene key too
+        throw Error(c.name + ".contact_angle_vertices", e.what());
+    }
     std::vector<bool> set(angle.size(), false);
     for (size_t v = 0; v < fileAngle.size(); ++v) {
         const uint32_t i = rest.pointOfFileVertex[v];
