@@ -82,6 +82,16 @@ inline std::string writeSequence(const std::string& pattern, int first, const st
     return tempPath(pattern);
 }
 
+// The box [lo, hi] as 12 triangles; vertex i has x = hi by bit 0, y = hi by bit 1,
+// z = hi by bit 2 (the loader fixes the winding if needed).
+inline void boxMesh(const Vec3d& lo, const Vec3d& hi, std::vector<Vec3d>& v, std::vector<Tri>& f) {
+    v.clear();
+    for (int i = 0; i < 8; ++i)
+        v.emplace_back((i & 1) ? hi[0] : lo[0], (i & 2) ? hi[1] : lo[1], (i & 4) ? hi[2] : lo[2]);
+    f = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+         {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+}
+
 // Icosahedron subdivided `levels` times (20·4^levels faces), vertices on the sphere of
 // radius r about c, faces counter-clockwise seen from outside.
 inline void icosphere(int levels, double r, const Vec3d& c, std::vector<Vec3d>& v, std::vector<Tri>& f) {

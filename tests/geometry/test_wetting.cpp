@@ -28,10 +28,8 @@ double expectedDegrees(double x, double shift = 0) { return 30 + 60 * (x - shift
 // The box mesh |x|, |z| ≤ L, −L ≤ y ≤ 0; vertex i has x = ±L by bit 0.
 std::string writePlateMesh(const std::string& name) {
     std::vector<meshtest::Vec3d> v;
-    for (int i = 0; i < 8; ++i)
-        v.emplace_back((i & 1) ? kL : -kL, (i & 2) ? 0.0 : -kL, (i & 4) ? kL : -kL);
-    const std::vector<meshtest::Tri> f = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
-                                          {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+    std::vector<meshtest::Tri> f;
+    meshtest::boxMesh({-kL, -kL, -kL}, {kL, 0, kL}, v, f);
     return meshtest::writeOff(name, v, f);
 }
 

@@ -73,8 +73,10 @@ bool SolidSet::hasMeshes() const {
 
 // A static mesh's band is kept while the fluid stays inside the region it was built
 // for; when the fluid leaves it, the band is rebuilt over the union of the old region
-// and the new one, grown by kStaticMarginVoxels so that a moving drop does not trigger a
-// rebuild every substep (each costs ~2 µs per band voxel, docs/performance.md).
+// and the new fluid grown by kStaticMarginVoxels, so that a moving drop does not trigger
+// a rebuild every substep (each costs ~2 µs per band voxel, docs/performance.md). Only
+// the new fluid is grown: growing the union compounded the margin at every rebuild, and
+// a pour down head.off covered the whole domain within 35 substeps (22 s per substep).
 void SolidSet::moveStatic(Solid& s, const openvdb::MaskGrid& where) {
     constexpr int kStaticMarginVoxels = 8;  // one leaf
     if (s.covered) {
@@ -83,11 +85,12 @@ void SolidSet::moveStatic(Solid& s, const openvdb::MaskGrid& where) {
         if (outside.empty()) return;
     }
     if (!s.staticSdf) s.staticSdf = std::make_unique<MeshSdf>(s.motion->meshAt(0));
-    openvdb::MaskGrid::Ptr region = s.covered ? s.covered->deepCopy() : openvdb::MaskGrid::create(false);
+    openvdb::MaskGrid::Ptr region = openvdb::MaskGrid::create(false);
     region->setTransform(geometry_.transform());
     region->tree().topologyUnion(where.tree());
     openvdb::tools::dilateActiveValues(region->tree(), kStaticMarginVoxels, openvdb::tools::NN_FACE_EDGE_VERTEX,
                                        openvdb::tools::EXPAND_TILES);
+    if (s.covered) region->tree().topologyUnion(s.covered->tree());
     SurfaceFields f = s.fields(nullptr);
     s.phi = s.staticSdf->buildBand(*geometry_.transform(), s.bandVoxels, region.get(), nullptr, &f);
     s.contactAngle = f.contactAngle;
