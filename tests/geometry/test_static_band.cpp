@@ -1,8 +1,9 @@
 // A static mesh collider's band follows the fluid without growing beyond it
 // (SolidSet::moveStatic): when the fluid leaves the covered region the band is rebuilt
 // over the old region and the new fluid grown by one leaf (8 voxels) — the old region is
-// not grown again. A pour down head.off found the margin compounding at every rebuild
-// (the region covered the whole domain after 35 substeps, 22 s per substep).
+// not grown again, and while the fluid stays inside it the band is kept. A pour down
+// head.off found both broken: a rebuild every substep, each growing the region by 8 more
+// voxels (the whole domain after 35 substeps, 22 s per substep).
 #include "mesh_test_util.h"
 
 #include "capillary/core/scene.h"
@@ -42,6 +43,16 @@ colliders:
         previous = solids.meshPhi(0);
     }
     EXPECT_EQ(rebuilds, 6);
+    // The fluid back inside the covered region: the band is kept (the difference tree of
+    // that test keeps empty nodes, so a test of empty() said "outside" every substep).
+    {
+        auto where = openvdb::MaskGrid::create(false);
+        where->setTransform(g.transform());
+        where->tree().setValueOn(first.offsetBy(25, 0, 0));
+        where->tree().setValueOn(first.offsetBy(3, 0, 0));
+        solids.moveTo(0, 0, *where);
+        EXPECT_EQ(solids.meshPhi(0), previous) << "rebuilt although the fluid stayed inside";
+    }
     // Covered: x from the first voxel − 8 to the last + 8, and buildBand computes that
     // region grown by ceil(band) + 1 = 4 voxels; compounded, the first position would
     // have grown by 6 × 8 voxels (to the plate's end at −50 voxels from the centre).

@@ -82,7 +82,7 @@ void SolidSet::moveStatic(Solid& s, const openvdb::MaskGrid& where) {
     if (s.covered) {
         openvdb::MaskTree outside(where.tree());
         outside.topologyDifference(s.covered->tree());
-        if (outside.empty()) return;
+        if (outside.activeVoxelCount() == 0) return;  // (empty() is false: the difference keeps its nodes)
     }
     if (!s.staticSdf) s.staticSdf = std::make_unique<MeshSdf>(s.motion->meshAt(0));
     openvdb::MaskGrid::Ptr region = openvdb::MaskGrid::create(false);
