@@ -45,7 +45,8 @@ double meanSurfaceHeight(const Simulation& sim, double x0, double x1) {
     return n ? sum / n : std::nan("");
 }
 
-Rise riseBetweenPlates(double theta, double gap, double cellsAcrossGap, double end, double window) {
+Rise riseBetweenPlates(double theta, double gap, double cellsAcrossGap, double viscosity, double end,
+                       double window) {
     const double dx = gap / cellsAcrossGap;
     const double half = 0.5 * gap, plate = 3 * dx, width = 0.006;
     const std::string yaml = fmt::format(R"(
@@ -54,13 +55,14 @@ time: {{end: 1.0, fps: 1000}}
 gravity: [0, {3}, 0]
 fluid:
   surface_tension: {4}
+  viscosity: {9}
   bodies:
     - box: {{min: [0, 0, 0], max: [{0}, 0.001, {1}]}}
 colliders:
   - box: {{min: [{5}, 0.0004, -0.001], max: [{6}, 0.004, {7}], contact_angle: {8}}}
 )",
                                          width, 4 * dx, dx, -kG, kSigma, half, half + plate,
-                                         4 * dx + 0.001, theta);
+                                         4 * dx + 0.001, theta, viscosity);
     Simulation sim(test::sceneFrom(yaml));
     Rise r;
     int n = 0;
@@ -83,20 +85,27 @@ colliders:
     return r;
 }
 
-// A study, not part of the suite (8 minutes on the loaded 2-core machine): the column
-// overshoots and sloshes with the reservoir (inviscid, 40 ms: rise 0.39 → 1.88 → 0.99 mm)
-// and has not settled; the time mean over 20–40 ms reads +44.8% of Jurin's height.
-// The issue's 5% is NOT met; next: water's viscosity and a longer run to let it settle.
-// CAPILLARY_RISE_STUDY=1 runs it.
+// A study, not part of the suite (10–25 minutes of wall time). Jurin's height does not
+// depend on the viscosity, so the liquid is 20× water's (0.02 Pa s) to damp the slosh:
+// inviscid, the column sloshed with the reservoir and had not settled in 40 ms (+44.8%
+// as a 20–40 ms mean). Measured (2026-12-13), 10 cells across, 100 ms: the rise peaks at
+// 1.28 mm (25 ms), then swings with the reservoir between 0.89 and 1.14 mm over 50–100 ms;
+// its mean there is 1.015 mm, −2.2% of Jurin (the issue's 5%), but it has not settled
+// (a longer run is needed to call it an equilibrium). 5 cells across: docs/validation.md.
+// CAPILLARY_RISE_STUDY=1 runs it; CAPILLARY_RISE_CELLS (10), CAPILLARY_RISE_VISCOSITY
+// (Pa s, 0.02) and CAPILLARY_RISE_END (s, 0.1; the mean is over its second half) vary it.
 TEST(CapillaryRise, JurinHeightBetweenPlates) {
     if (!std::getenv("CAPILLARY_RISE_STUDY")) GTEST_SKIP() << "set CAPILLARY_RISE_STUDY=1";
     const double theta = 45, gap = 0.001;
     const double jurin = 2 * kSigma * std::cos(theta * M_PI / 180) / (kRho * kG * gap);
-    const Rise r = riseBetweenPlates(theta, gap, 10, 0.04, 0.02);
+    const double cells = std::getenv("CAPILLARY_RISE_CELLS") ? std::atof(std::getenv("CAPILLARY_RISE_CELLS")) : 10;
+    const double mu = std::getenv("CAPILLARY_RISE_VISCOSITY") ? std::atof(std::getenv("CAPILLARY_RISE_VISCOSITY")) : 0.02;
+    const double end = std::getenv("CAPILLARY_RISE_END") ? std::atof(std::getenv("CAPILLARY_RISE_END")) : 0.1;
+    const Rise r = riseBetweenPlates(theta, gap, cells, mu, end, 0.5 * end);
     const double h = r.column - r.outside;
-    std::printf("capillary rise theta %.0f deg, gap %.1f mm, 10 cells across: mean column %.3f mm "
-                "above the reservoir (Jurin %.3f mm, %+.1f%%)\n",
-                theta, gap * 1e3, h * 1e3, jurin * 1e3, 100 * (h / jurin - 1));
+    std::printf("capillary rise theta %.0f deg, gap %.1f mm, %.0f cells across, viscosity %g Pa s: mean "
+                "column %.3f mm above the reservoir over the last %.0f ms (Jurin %.3f mm, %+.1f%%)\n",
+                theta, gap * 1e3, cells, mu, h * 1e3, 0.5 * end * 1e3, jurin * 1e3, 100 * (h / jurin - 1));
     EXPECT_NEAR(h, jurin, 0.05 * jurin);
 }
 

@@ -15,38 +15,18 @@
 //    2 m/s: no particle ends a substep inside the plate, and the number behind it never
 //    grows (none leaks through), while the plate never moves more than cfl voxels in a
 //    substep (the time step counts the collider's speed).
+#include "box_mesh.h"
 #include "physics_util.h"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
 
 using namespace capillary;
 
 namespace {
 
-// A closed box as an OFF mesh with outward (counter-clockwise) faces.
-std::string writeBoxMesh(const std::string& name, const openvdb::Vec3d& lo, const openvdb::Vec3d& hi) {
-    const auto dir = std::filesystem::temp_directory_path() / "capillary-physics-tests";
-    std::filesystem::create_directories(dir);
-    const std::string path = (dir / name).string();
-    std::ofstream f(path);
-    f << "OFF\n8 12 0\n";
-    for (int k = 0; k < 8; ++k)
-        f << ((k & 1) ? hi[0] : lo[0]) << ' ' << ((k & 2) ? hi[1] : lo[1]) << ' ' << ((k & 4) ? hi[2] : lo[2])
-          << '\n';
-    // Corner k has bit 0 = x, bit 1 = y, bit 2 = z.
-    const int faces[12][3] = {{0, 2, 3}, {0, 3, 1},   // z = lo (normal −z)
-                              {4, 5, 7}, {4, 7, 6},   // z = hi
-                              {0, 1, 5}, {0, 5, 4},   // y = lo
-                              {2, 6, 7}, {2, 7, 3},   // y = hi
-                              {0, 4, 6}, {0, 6, 2},   // x = lo
-                              {1, 3, 7}, {1, 7, 5}};  // x = hi
-    for (const auto& t : faces) f << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
-    return path;
-}
+using test::writeBoxMeshFile;
 
 std::string meshCollider(const std::string& file, const std::string& keyframes) {
     return "  - mesh:\n      file: " + file + "\n      keyframes:\n" + keyframes;
@@ -65,11 +45,11 @@ std::string translationKeyframes(double v0, double a, double end, double step) {
 // ghost is zero: README, limitations).
 std::string trayScene(double v0, double a, double end) {
     const std::string k = a == 0 ? translationKeyframes(v0, 0, end, end) : translationKeyframes(v0, a, end, 1.0 / 480);
-    const std::string floor = writeBoxMesh("tray-floor.off", {-0.004, 0.002, -0.003}, {0.024, 0.005, 0.011});
-    const std::string left = writeBoxMesh("tray-left.off", {-0.004, 0.002, -0.003}, {0.0, 0.014, 0.011});
-    const std::string right = writeBoxMesh("tray-right.off", {0.020, 0.002, -0.003}, {0.024, 0.014, 0.011});
-    const std::string back = writeBoxMesh("tray-back.off", {-0.004, 0.002, -0.003}, {0.024, 0.014, 0.0});
-    const std::string front = writeBoxMesh("tray-front.off", {-0.004, 0.002, 0.008}, {0.024, 0.014, 0.011});
+    const std::string floor = writeBoxMeshFile("tray-floor.off", {-0.004, 0.002, -0.003}, {0.024, 0.005, 0.011});
+    const std::string left = writeBoxMeshFile("tray-left.off", {-0.004, 0.002, -0.003}, {0.0, 0.014, 0.011});
+    const std::string right = writeBoxMeshFile("tray-right.off", {0.020, 0.002, -0.003}, {0.024, 0.014, 0.011});
+    const std::string back = writeBoxMeshFile("tray-back.off", {-0.004, 0.002, -0.003}, {0.024, 0.014, 0.0});
+    const std::string front = writeBoxMeshFile("tray-front.off", {-0.004, 0.002, 0.008}, {0.024, 0.014, 0.011});
     return fmt::format(R"(
 domain: {{min: [-0.01, 0, -0.005], max: [0.29, 0.02, 0.013], dx: 0.001}}
 time: {{end: {}, fps: 24}}
@@ -150,7 +130,7 @@ TEST(MovingCollider, ThinPlateSweepsThroughPoolWithoutLeaking) {
     // The plate reaches through the domain's ceiling, so water can pass it only through
     // it; removal by reseeding is off (max 64 per cell), so the particles behind the
     // plate can only grow by a leak.
-    const std::string plate = writeBoxMesh("plate.off", {x0 - dx, -0.005, -0.002}, {x0 + dx, 0.07, 0.010});
+    const std::string plate = writeBoxMeshFile("plate.off", {x0 - dx, -0.005, -0.002}, {x0 + dx, 0.07, 0.010});
     const std::string yaml = fmt::format(R"(
 domain: {{min: [0, 0, 0], max: [0.08, 0.06, 0.008], dx: {}}}
 time: {{end: {}, fps: 240}}
