@@ -98,9 +98,9 @@ TEST(CapillaryRise, JurinHeightBetweenPlates) {
     if (!std::getenv("CAPILLARY_RISE_STUDY")) GTEST_SKIP() << "set CAPILLARY_RISE_STUDY=1";
     const double theta = 45, gap = 0.001;
     const double jurin = 2 * kSigma * std::cos(theta * M_PI / 180) / (kRho * kG * gap);
-    const double cells = std::getenv("CAPILLARY_RISE_CELLS") ? std::atof(std::getenv("CAPILLARY_RISE_CELLS")) : 10;
-    const double mu = std::getenv("CAPILLARY_RISE_VISCOSITY") ? std::atof(std::getenv("CAPILLARY_RISE_VISCOSITY")) : 0.02;
-    const double end = std::getenv("CAPILLARY_RISE_END") ? std::atof(std::getenv("CAPILLARY_RISE_END")) : 0.1;
+    const double cells = test::numberFromEnv("CAPILLARY_RISE_CELLS", 10);
+    const double mu = test::numberFromEnv("CAPILLARY_RISE_VISCOSITY", 0.02);
+    const double end = test::numberFromEnv("CAPILLARY_RISE_END", 0.1);
     const Rise r = riseBetweenPlates(theta, gap, cells, mu, end, 0.5 * end);
     const double h = r.column - r.outside;
     std::printf("capillary rise theta %.0f deg, gap %.1f mm, %.0f cells across, viscosity %g Pa s: mean "

@@ -1,13 +1,15 @@
-// Dam break: the fluid volume (from φf) after 2 s against the start.
+// Dam break: the liquid's volume after 2 s against the start.
 //
-// Reference: incompressible flow conserves volume exactly; what the FLIP loop loses or
-// gains comes from the particle SDF (its surface sits ~0.7 voxel outside the particles,
-// so the measured volume grows with the free-surface area as the column spreads, and
-// spray drops read far larger than their particles) and from particle spacing drift.
-// The project's target is 3% (issue 2); measured at this resolution (15 cells per
-// column height): 4.9% at 2 s, 46% at the height of the splash. The test holds the
-// measured level (end-to-start drift under 7%) so a regression fails it; docs/validation.md
-// keeps the numbers and the open gap to 3%.
+// Reference: incompressible flow conserves volume exactly. The liquid is the region the
+// particles fill (Simulation::liquidVolume: φf < −inset, the seeding inset (r − s/2)·dx);
+// what the FLIP loop loses or gains there comes from particles deleted in crowded cells
+// and from particle-spacing drift (the density correction holds it). Asserted: within 3%
+// of the start after 2 s (issue 2); measured +2.1% (the splash's thin sheets read up to
+// +31% on the way, where sheets one particle thick are wider than their particles).
+// The level set a renderer shows lies `inset` beyond that region, so its volume adds
+// (free-surface area) × inset: +5.8% at 2 s as the column spreads over the floor (the
+// free surface grows from 6 to ~8 cm²; 2 cm² × 1.5 mm = 0.3 cm³ of the 0.35 cm³
+// difference). It is held under 7% so that a regression of the surface fails too.
 #include "physics_util.h"
 
 #include <gtest/gtest.h>
@@ -24,13 +26,18 @@ fluid:
 )";
     Simulation sim(test::sceneFrom(scene));
     test::runUntil(sim, 0.01);
-    const double v0 = sim.fluidVolume();
-    double worst = 0;
+    const double v0 = sim.fluidVolume(), liquid0 = sim.liquidVolume();
+    double worst = 0, worstLiquid = 0;
     test::runUntil(sim, 2.0, [&](const SubstepStats& s) {
         worst = std::max(worst, std::abs(s.volume / v0 - 1));
+        worstLiquid = std::max(worstLiquid, std::abs(s.liquidVolume / liquid0 - 1));
     });
+    const double liquidDrift = sim.liquidVolume() / liquid0 - 1;
     const double drift = sim.fluidVolume() / v0 - 1;
-    std::printf("dam break: volume %.4g -> %.4g m^3 (%+.2f%%), worst during the run %.1f%%\n",
-                v0, sim.fluidVolume(), 100 * drift, 100 * worst);
+    std::printf("dam break: liquid %.4g -> %.4g m^3 (%+.2f%%, worst during the run %.1f%%); "
+                "level set %.4g -> %.4g m^3 (%+.2f%%, worst %.1f%%)\n",
+                liquid0, sim.liquidVolume(), 100 * liquidDrift, 100 * worstLiquid, v0,
+                sim.fluidVolume(), 100 * drift, 100 * worst);
+    EXPECT_LT(std::abs(liquidDrift), 0.03);
     EXPECT_LT(std::abs(drift), 0.07);
 }

@@ -10,17 +10,20 @@
 // Static drop, R = 2 mm, R/dx = 8, 2000 substeps at the default capillary dt: bounded.
 //
 // Issue 7's targets and where this solver is (docs/surface-tension.md):
-//   cube volume within 2%         measured: the level-set volume drops 4.4% within the
-//                                 first 1.7 ms (edges collapsing) and ends at −5.8%; the
-//                                 particle count is kept to 0.1%. The averaged-sphere
-//                                 surface sits ~0.07 voxel further in on convex shapes
-//                                 than on flat ones, and a cube's faces are flat.
+//   cube volume within 2%         met for the liquid (Simulation::liquidVolume, the
+//                                 region the particles fill): at most 1.5% off, −0.7% at
+//                                 the end; asserted 2%. The level set lies the seeding
+//                                 inset (0.75 voxel) beyond that region, so its volume
+//                                 adds area × inset and falls as the cube's area does
+//                                 (6 → 4.84 V^⅔: −5.5% predicted, −5.8% measured; held
+//                                 under 7%).
 //   static drop kinetic energy    measured: spurious currents fluctuate; the late peak is
 //   never above its early peak    4× the peak of the first 200 substeps (the 2000 cover
 //                                 0.19 s), volume within 3.9%. At capillary_cfl = 1 the
 //                                 energy grew ×7.8 and the volume 14%.
-// The assertions hold the measured levels with a margin, so that a regression (or a
-// blow-up, which grows by orders of magnitude) fails; the targets stay open.
+// The static drop's assertions hold the measured levels with a margin, so that a
+// regression (or a blow-up, which grows by orders of magnitude) fails; its target stays
+// open.
 #include "drop_util.h"
 
 #include <gtest/gtest.h>
@@ -32,22 +35,24 @@ TEST(CubeRelaxation, VolumeKeptAndKineticEnergyDecays) {
     Simulation sim(test::sceneFrom(test::octantScene(
         2.5 * a, dx, fmt::format("    - box: {{min: [0, 0, 0], max: [{0}, {0}, {0}]}}", a))));
     test::runSubsteps(sim, 1);
-    const double v0 = sim.fluidVolume();
+    const double v0 = sim.fluidVolume(), liquid0 = sim.liquidVolume();
     std::vector<double> ke;
-    double worstVolume = 0;
+    double worstVolume = 0, worstLiquid = 0;
     test::runSubsteps(sim, 360, [&](const SubstepStats& s) {
         ke.push_back(s.kineticEnergy);
         worstVolume = std::max(worstVolume, std::abs(s.volume / v0 - 1));
+        worstLiquid = std::max(worstLiquid, std::abs(s.liquidVolume / liquid0 - 1));
     });
     const size_t third = ke.size() / 3;
     const double early = *std::max_element(ke.begin(), ke.end() - long(third));
     const double late = *std::max_element(ke.end() - long(third), ke.end());
     const double extentX = test::surfaceExtent(sim, 0), extentD = test::volumeRadius(sim.fluidVolume());
-    std::printf("cube: volume drift at most %.2f%%; kinetic energy peak %.3g J, last third peak "
-                "%.3g J (%.0f%%); t = %.1f ms; x extent %.3f mm vs sphere radius %.3f mm "
-                "(cube half-side %.3f mm)\n",
-                100 * worstVolume, early, late, 100 * late / early, 1e3 * sim.time(),
-                1e3 * extentX, 1e3 * extentD, 1e3 * a);
+    std::printf("cube: liquid volume drift at most %.2f%%, level set at most %.2f%%; kinetic "
+                "energy peak %.3g J, last third peak %.3g J (%.0f%%); t = %.1f ms; x extent "
+                "%.3f mm vs sphere radius %.3f mm (cube half-side %.3f mm)\n",
+                100 * worstLiquid, 100 * worstVolume, early, late, 100 * late / early,
+                1e3 * sim.time(), 1e3 * extentX, 1e3 * extentD, 1e3 * a);
+    EXPECT_LT(worstLiquid, 0.02);
     EXPECT_LT(worstVolume, 0.07);
     EXPECT_LT(late, early);
     EXPECT_GT(early, 0);  // it moved: surface tension acted

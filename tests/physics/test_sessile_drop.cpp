@@ -146,27 +146,13 @@ void runStable(double theta, double lossBound, double volumeReadingBound) {
 TEST(SessileDrop, FullWettingFilmStaysBoundedForTwoThousandSubsteps) { runStable(0, 0.03, 3.0); }
 TEST(SessileDrop, NeutralWallStaysBoundedForTwoThousandSubsteps) { runStable(90, 0.03, 0.12); }
 
-// Numbers from a comma-separated environment variable, or `fallback`.
-std::vector<double> listFromEnv(const char* name, std::vector<double> fallback) {
-    const char* e = std::getenv(name);
-    if (!e) return fallback;
-    std::vector<double> v;
-    for (const char* p = e; *p;) {
-        char* end = nullptr;
-        v.push_back(std::strtod(p, &end));
-        p = (*end == ',') ? end + 1 : end;
-        if (end == p && *p) break;
-    }
-    return v;
-}
-
 // The speed/accuracy table of docs/validation.md (not part of the suite: a minute or
 // more per run). CAPILLARY_SESSILE_TABLE=1 runs θ ∈ CAPILLARY_SESSILE_ANGLES (default
 // 30,45,60,90) at R0/dx ∈ CAPILLARY_SESSILE_CELLS (default 8,12).
 TEST(SessileDrop, ConvergenceTable) {
     if (!std::getenv("CAPILLARY_SESSILE_TABLE")) GTEST_SKIP() << "set CAPILLARY_SESSILE_TABLE=1";
-    for (double cells : listFromEnv("CAPILLARY_SESSILE_CELLS", {8, 12}))
-        for (double theta : listFromEnv("CAPILLARY_SESSILE_ANGLES", {30, 45, 60, 90})) {
+    for (double cells : test::listFromEnv("CAPILLARY_SESSILE_CELLS", {8, 12}))
+        for (double theta : test::listFromEnv("CAPILLARY_SESSILE_ANGLES", {30, 45, 60, 90})) {
             const auto t0 = std::chrono::steady_clock::now();
             relax(theta, cells, 0.03, 0.02);
             std::printf("  wall time %.0f s\n",

@@ -160,10 +160,7 @@ TEST(SessileGalilean, TranslatingPlateKeepsTheAngle) {
 // inviscid flow without a moving solid).
 TEST(SessileGalilean, Study) {
     if (!std::getenv("CAPILLARY_GALILEAN_STUDY")) GTEST_SKIP() << "set CAPILLARY_GALILEAN_STUDY=1";
-    auto num = [](const char* name, double fallback) {
-        const char* e = std::getenv(name);
-        return e ? std::atof(e) : fallback;
-    };
+    auto num = test::numberFromEnv;
     const double end = num("CAPILLARY_GALILEAN_END", 0.02), cells = num("CAPILLARY_GALILEAN_CELLS", 8);
     const bool half = std::getenv("CAPILLARY_GALILEAN_HALF") != nullptr;
     if (std::getenv("CAPILLARY_GALILEAN_SLIDE")) {

@@ -31,7 +31,7 @@ struct SolidSet::Solid {
         f.pointVelocity = pointVelocity;
         if (!pointContactAngle.empty()) {
             f.pointContactAngle = &pointContactAngle;
-            f.contactAngleBackground = *collider.contactAngleDegrees * M_PI / 180.0;
+            f.contactAngleBackground = backgroundContactAngle(collider);
         }
         return f;
     }
@@ -202,7 +202,7 @@ double SolidSet::contactAngle(const openvdb::Vec3d& x) const {
         const openvdb::Vec3d n = signedDistanceGradient(s->collider.shape, x, 0.25 * geometry_.dx());
         return surfaceContactAngle(s->collider, x - phi * n);
     }
-    return *s->collider.contactAngleDegrees * M_PI / 180.0;
+    return backgroundContactAngle(s->collider);
 }
 
 bool SolidSet::hasContactAngles() const {

@@ -21,11 +21,16 @@ bool hasVaryingContactAngle(const Collider& c) {
     return !c.contactAngleRegions.empty() || !c.contactAngleVertices.empty();
 }
 
+double backgroundContactAngle(const Collider& c) {
+    if (!c.contactAngleDegrees) return std::numeric_limits<double>::quiet_NaN();
+    return *c.contactAngleDegrees * kRadiansPerDegree;
+}
+
 double surfaceContactAngle(const Collider& c, const openvdb::Vec3d& p) {
     if (!c.contactAngleDegrees) return std::numeric_limits<double>::quiet_NaN();
     for (const Collider::ContactAngleRegion& r : c.contactAngleRegions)
         if (signedDistance(r.shape, p) <= 0) return r.degrees * kRadiansPerDegree;
-    return *c.contactAngleDegrees * kRadiansPerDegree;
+    return backgroundContactAngle(c);
 }
 
 std::vector<double> vertexContactAngles(const Collider& c, const TriangleMesh& rest) {

@@ -38,6 +38,9 @@ namespace capillary {
 // Whether the angle varies over the collider (regions or a vertex file).
 bool hasVaryingContactAngle(const Collider& collider);
 
+// Radians of the collider's own contact_angle (where no region holds); NaN without one.
+double backgroundContactAngle(const Collider& collider);
+
 // Radians at the surface point p (world; a mesh's rest coordinates); NaN without
 // contact_angle. Regions only: the vertex file is a mesh's (vertexContactAngles).
 double surfaceContactAngle(const Collider& collider, const openvdb::Vec3d& p);

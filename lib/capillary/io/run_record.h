@@ -1,6 +1,7 @@
 // capillary/io/run_record.h — stats.csv (a row per substep) and run.json (the run).
 //
-// stats.csv columns: step,time,dt,dt_limit,particles,fluid_cells,volume,kinetic_energy,
+// stats.csv columns: step,time,dt,dt_limit,particles,fluid_cells,volume (inside the
+//   level set), liquid_volume (the particles' region, sim/simulation.h),kinetic_energy,
 //   max_speed,pressure_iterations,pressure_residual,viscosity_iterations,reseed_added,
 //   reseed_removed, emitted (particles added by fluid.emitters), then one column per
 //   stage: seconds_<stage>.

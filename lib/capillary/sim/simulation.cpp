@@ -102,6 +102,7 @@ SubstepStats Simulation::substep(const TimeStep& ts) {
     stats.particles = particles_.size();
     stats.fluidCells = cells_ ? cells_->size() : 0;
     stats.volume = fluidVolume();
+    stats.liquidVolume = liquidVolume();
     stats.kineticEnergy = kineticEnergy();
     stats.maxSpeed = maxParticleSpeed();
     return stats;
@@ -301,7 +302,14 @@ openvdb::MaskGrid::Ptr Simulation::bodiesRegion() const {
     return region;
 }
 
-double Simulation::fluidVolume() const {
+double Simulation::fluidVolume() const { return volumeInside(0.0); }
+
+double Simulation::liquidVolume() const {
+    return volumeInside(seedingInset(scene_.solver.particleRadius, scene_.solver.particlesPerCell,
+                                     geometry_.dx()));
+}
+
+double Simulation::volumeInside(double depth) const {
     if (!phi_ || !band_) return 0;
     const double dx = geometry_.dx();
     double cells = 0;
@@ -310,7 +318,7 @@ double Simulation::fluidVolume() const {
     for (auto it = band_->cbeginValueOn(); it; ++it) {
         if (!geometry_.insideDomain(it.getCoord())) continue;
         if (mirrored && solids_.phi(geometry_.cellCenter(it.getCoord())) <= 0) continue;
-        cells += std::clamp(0.5 - acc.getValue(it.getCoord()) / dx, 0.0, 1.0);
+        cells += std::clamp(0.5 - (acc.getValue(it.getCoord()) + depth) / dx, 0.0, 1.0);
     }
     return cells * dx * dx * dx;
 }

@@ -32,7 +32,8 @@ struct SubstepStats {
     StepLimit limit = StepLimit::Cfl;
     size_t particles = 0;
     int64_t fluidCells = 0;
-    double volume = 0;          // m³, from φf (see Simulation::fluidVolume)
+    double volume = 0;          // m³, inside φf (see Simulation::fluidVolume)
+    double liquidVolume = 0;    // m³, the particles' region (Simulation::liquidVolume)
     double kineticEnergy = 0;   // J, Σ ½ m_p |v_p|²
     double maxSpeed = 0;        // m/s over particles
     int pressureIterations = 0;
@@ -77,12 +78,21 @@ public:
     ViscosityInputs viscosityInputs(double dt) const;
 
     // Σ clamp(½ − φf/dx, 0, 1) dx³ over domain cells (outside the solids when colliders
-    // have contact angles: φf is mirrored into those, levelset/fluid_sdf.h)
+    // have contact angles: φf is mirrored into those, levelset/fluid_sdf.h): the volume
+    // inside the level set, the surface a renderer shows.
     double fluidVolume() const;
+    // The same for {φf < −inset}, inset = the seeding inset (r − s/2)·dx: the region the
+    // particles fill. The averaged-sphere surface lies `inset` beyond it, so the level
+    // set's volume is this plus (free-surface area) × inset and changes with the area
+    // while the liquid does not (a spreading dam break gains, a cube rounding to a ball
+    // loses); this is the liquid's volume (the seeded body minus that layer at t = 0).
+    double liquidVolume() const;
     double maxParticleSpeed() const;
     double kineticEnergy() const;     // Σ ½ (ρ dx³ / particles_per_cell) |v|²
 
 private:
+    // Σ clamp(½ − (φf + depth)/dx, 0, 1) dx³: the volume of {φf < −depth}.
+    double volumeInside(double depth) const;
     // The stages, in order.
     void updateColliders(double dt);
     void advectParticles(double dt);
