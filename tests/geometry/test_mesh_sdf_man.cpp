@@ -2,18 +2,22 @@
 // against OpenVDB's tools::meshToVolume on the same transform and band.
 // Reference and tolerance (issue 4): on the voxels active in both bands with
 // |φ_vdb| < 2.5·dx (meshToVolume's band edge is not exact), |φ − φ_vdb| ≤ 0.1·dx and the
-// signs agree — the issue asks for all of them. NOT MET: 1.3% of the compared voxels
-// differ by more (up to 2.2 dx) and 0.7% have opposite signs. man.off intersects itself
-// (CGAL's PMP::does_self_intersect says so), where inside/outside has no answer, and at
-// the sign disagreements a ray-parity test sides with ours more often than with
-// meshToVolume, but the magnitude differences are not explained yet (meshToVolume's band
-// is not an exact distance everywhere, or ours is wrong at thin features: unchecked).
-// This test therefore asks for 98% within 0.1 dx, at most 1% opposite signs, and ray
-// parity siding with us more often; it prints the measured numbers. Off the band the
-// inactive values must have the sign of a ray-parity test (no tolerance).
+// signs agree — the issue asks for all of them. Measured: 1.3% of the compared voxels
+// differ by more (up to 2.2 dx) and 0.7% have opposite signs. Where the magnitudes
+// differ, the exact distance (brute force over all 34 986 triangles with OpenVDB's own
+// point–triangle routine) is ours at every voxel (to 1e-7 dx) and meshToVolume's at none,
+// so those are meshToVolume's errors, not ours: asserted exactly. The signs: man.off
+// intersects itself (CGAL's PMP::does_self_intersect says so); where the two signs
+// differ, the generalised winding number (> ½ inside, which has an answer in overlaps)
+// sides with ours at 62% and with meshToVolume at 38% — the pseudo-normal sign is wrong
+// at 0.27% of the band there, an open fault for self-intersecting meshes. Asserted: at
+// most 1% opposite signs, the winding number siding with ours more often. Off the band
+// the inactive values must have the sign of a ray-parity test (no tolerance).
 #include "capillary/geometry/mesh_sdf.h"
 #include "mesh_test_util.h"
 
+#include <openvdb/math/Proximity.h>
+#include <limits>
 #include <openvdb/tools/MeshToVolume.h>
 
 using meshtest::Vec3d;
@@ -43,6 +47,35 @@ TEST(MeshSdfMan, AgreesWithOpenVdbMeshToVolume) {
     auto racc = ref->getConstAccessor();
     int64_t both = 0, signs = 0, oursRight = 0, refRight = 0, beyond = 0;
     double maxDiff = 0;
+    // The exact distance (brute force over every triangle, OpenVDB's point–triangle
+    // routine, not the AABB tree ours uses) where the two differ by more than 0.1 dx.
+    auto exactDistance = [&](const Vec3d& x) {
+        double best = std::numeric_limits<double>::max();
+        for (const auto& t : m.triangles) {
+            openvdb::Vec3d uvw;
+            const Vec3d c = openvdb::math::closestPointOnTriangleToPoint(m.points[t[0]], m.points[t[1]],
+                                                                         m.points[t[2]], x, uvw);
+            best = std::min(best, (c - x).lengthSqr());
+        }
+        return std::sqrt(best);
+    };
+    // The generalised winding number (Jacobson et al. 2013; Van Oosterom–Strackee solid
+    // angles): 1 inside a closed surface, 2 where two parts of it overlap, 0 outside — the
+    // inside test that has an answer where the mesh intersects itself (parity does not).
+    auto windingNumber = [&](const Vec3d& x) {
+        double omega = 0;
+        for (const auto& t : m.triangles) {
+            const Vec3d a = m.points[t[0]] - x, b = m.points[t[1]] - x, c = m.points[t[2]] - x;
+            const double la = a.length(), lb = b.length(), lc = c.length();
+            const double num = a.dot(b.cross(c));
+            const double den = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
+            omega += 2 * std::atan2(num, den);
+        }
+        return omega / (4 * M_PI);
+    };
+    int64_t oursWinding = 0, refWinding = 0;
+    int64_t oursExact = 0, refExact = 0;
+    double oursWorst = 0;
     for (auto it = ours->cbeginValueOn(); it; ++it) {
         float r;
         if (!racc.probeValue(it.getCoord(), r) || std::abs(r) >= 2.5 * dx) continue;
@@ -52,11 +85,26 @@ TEST(MeshSdfMan, AgreesWithOpenVdbMeshToVolume) {
             const bool inside = meshtest::insideByParity(xform->indexToWorld(it.getCoord()), dir, m.points, m.triangles);
             oursRight += (*it < 0) == inside;
             refRight += (r < 0) == inside;
+            const bool wound = windingNumber(xform->indexToWorld(it.getCoord())) > 0.5;
+            oursWinding += (*it < 0) == wound;
+            refWinding += (r < 0) == wound;
             continue;
         }
         maxDiff = std::max(maxDiff, double(std::abs(*it - r)));
-        beyond += std::abs(*it - r) > 0.1 * dx;
+        if (std::abs(*it - r) <= 0.1 * dx) continue;
+        ++beyond;
+        const double exact = exactDistance(xform->indexToWorld(it.getCoord()));
+        const double oursError = std::abs(std::abs(double(*it)) - exact);
+        oursWorst = std::max(oursWorst, oursError);
+        oursExact += oursError <= 1e-3 * dx;
+        refExact += std::abs(std::abs(double(r)) - exact) <= 1e-3 * dx;
     }
+    std::printf("  where the two differ by more than 0.1 dx (%lld voxels), the brute-force distance "
+                "equals ours at %lld (worst %.2e dx) and meshToVolume's at %lld\n",
+                (long long)beyond, (long long)oursExact, oursWorst / dx, (long long)refExact);
+    std::printf("  where the signs differ (%lld voxels), the winding number (> 1/2 inside) sides with "
+                "ours at %lld and with meshToVolume at %lld\n",
+                (long long)signs, (long long)oursWinding, (long long)refWinding);
     std::printf("  man: %zu triangles; ours %lld active voxels in %.3f s (%lld queries); meshToVolume %lld; "
                 "compared %lld, max |diff| where the signs agree %.4f dx, %lld voxels beyond 0.1 dx; sign "
                 "disagreements %lld (ray parity sides with ours at %lld, with meshToVolume at %lld)\n",
@@ -64,10 +112,12 @@ TEST(MeshSdfMan, AgreesWithOpenVdbMeshToVolume) {
                 (long long)ref->activeVoxelCount(), (long long)both, maxDiff / dx, (long long)beyond, (long long)signs,
                 (long long)oursRight, (long long)refRight);
     EXPECT_GT(both, int64_t(0.9 * double(ref->activeVoxelCount()) * 5.0 / 6.0));
-    // Not the issue's "everywhere": see the header. Measured 2026-12-13: 1.3% beyond
-    // 0.1 dx, 0.7% opposite signs, ray parity siding with ours at 62% of those.
-    EXPECT_LE(double(beyond), 2e-2 * double(both));
+    // See the header. Measured 2026-12-14: 8005 voxels (1.3%) beyond 0.1 dx, all
+    // exact in ours; 4381 (0.7%) opposite signs, 2728 : 1653 for ours by winding number.
+    EXPECT_EQ(oursExact, beyond);  // every magnitude difference is meshToVolume's
+    EXPECT_LT(oursWorst, 1e-3 * dx);
     EXPECT_LE(double(signs), 1e-2 * double(both));
+    EXPECT_GT(oursWinding, refWinding);
     EXPECT_GT(oursRight, refRight);
 
     // Deep inside and far outside (inactive values, flood-filled): the sign of a ray-parity
