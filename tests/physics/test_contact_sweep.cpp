@@ -151,12 +151,17 @@ constexpr double kSpeedBound = 30;
 // at substep 14 (the first strike; bound 2.24e-4 J), max speed 19.0 m/s = 1.90 U,
 // particles lost 0 of 248, no particle inside a solid after any substep; 209–305 s wall
 // on the shared 2-core machine, 65% of it the contact-angle stage.
-TEST(ContactSweep, BladeAtTenMetresPerSecondThroughWettingDropStaysBounded) {
-    const Sweep r = sweep(64);
+// The stability bounds: finite, kinetic energy and speed bounded, volume within 3%.
+void expectBounded(const Sweep& r) {
     EXPECT_TRUE(r.finite);
     EXPECT_LT(r.keMax, r.keBound);
     EXPECT_LT(r.speedMax, kSpeedBound);
     EXPECT_LT(r.loss, 0.03);
+}
+
+TEST(ContactSweep, BladeAtTenMetresPerSecondThroughWettingDropStaysBounded) {
+    const Sweep r = sweep(64);
+    expectBounded(r);
     EXPECT_EQ(r.inside, 0u);
 }
 
@@ -167,11 +172,7 @@ TEST(ContactSweep, BladeAtTenMetresPerSecondThroughWettingDropStaysBounded) {
 // until that is decided: the fix is in the library (where the particles crowd, or the
 // thinning), not in this test's bound.
 TEST(ContactSweep, DISABLED_DefaultParticleCapKeepsVolumeWithinThreePercent) {
-    const Sweep r = sweep(16);
-    EXPECT_TRUE(r.finite);
-    EXPECT_LT(r.keMax, r.keBound);
-    EXPECT_LT(r.speedMax, kSpeedBound);
-    EXPECT_LT(r.loss, 0.03);
+    expectBounded(sweep(16));
 }
 
 }  // namespace

@@ -101,8 +101,9 @@ SubstepStats Simulation::substep(const TimeStep& ts) {
     stats.limit = ts.limit;
     stats.particles = particles_.size();
     stats.fluidCells = cells_ ? cells_->size() : 0;
-    stats.volume = fluidVolume();
-    stats.liquidVolume = liquidVolume();
+    const Volumes v = volumes();  // one pass over the band for both
+    stats.volume = v.levelSet;
+    stats.liquidVolume = v.liquid;
     stats.kineticEnergy = kineticEnergy();
     stats.maxSpeed = maxParticleSpeed();
     return stats;
@@ -302,25 +303,25 @@ openvdb::MaskGrid::Ptr Simulation::bodiesRegion() const {
     return region;
 }
 
-double Simulation::fluidVolume() const { return volumeInside(0.0); }
+double Simulation::fluidVolume() const { return volumes().levelSet; }
 
-double Simulation::liquidVolume() const {
-    return volumeInside(seedingInset(scene_.solver.particleRadius, scene_.solver.particlesPerCell,
-                                     geometry_.dx()));
-}
+double Simulation::liquidVolume() const { return volumes().liquid; }
 
-double Simulation::volumeInside(double depth) const {
-    if (!phi_ || !band_) return 0;
+Simulation::Volumes Simulation::volumes() const {
+    if (!phi_ || !band_) return {};
     const double dx = geometry_.dx();
-    double cells = 0;
+    const double inset = seedingInset(scene_.solver.particleRadius, scene_.solver.particlesPerCell, dx);
+    double cells = 0, liquidCells = 0;
     auto acc = phi_->getConstAccessor();
     const bool mirrored = solids_.hasContactAngles();  // φf continues into those solids
     for (auto it = band_->cbeginValueOn(); it; ++it) {
         if (!geometry_.insideDomain(it.getCoord())) continue;
         if (mirrored && solids_.phi(geometry_.cellCenter(it.getCoord())) <= 0) continue;
-        cells += std::clamp(0.5 - (acc.getValue(it.getCoord()) + depth) / dx, 0.0, 1.0);
+        const double phi = acc.getValue(it.getCoord());
+        cells += std::clamp(0.5 - phi / dx, 0.0, 1.0);
+        liquidCells += std::clamp(0.5 - (phi + inset) / dx, 0.0, 1.0);
     }
-    return cells * dx * dx * dx;
+    return {cells * dx * dx * dx, liquidCells * dx * dx * dx};
 }
 
 double Simulation::maxParticleSpeed() const {

@@ -91,8 +91,9 @@ public:
     double kineticEnergy() const;     // Σ ½ (ρ dx³ / particles_per_cell) |v|²
 
 private:
-    // Σ clamp(½ − (φf + depth)/dx, 0, 1) dx³: the volume of {φf < −depth}.
-    double volumeInside(double depth) const;
+    // Both volumes above (m³) in one pass over the band.
+    struct Volumes { double levelSet = 0, liquid = 0; };
+    Volumes volumes() const;
     // The stages, in order.
     void updateColliders(double dt);
     void advectParticles(double dt);
