@@ -17,8 +17,9 @@
 #include "mesh_test_util.h"
 
 #include <openvdb/math/Proximity.h>
-#include <limits>
 #include <openvdb/tools/MeshToVolume.h>
+
+#include <limits>
 
 using meshtest::Vec3d;
 
