@@ -10,6 +10,11 @@
 // (free-surface area) × inset: +5.8% at 2 s as the column spreads over the floor (the
 // free surface grows from 6 to ~8 cm²; 2 cm² × 1.5 mm = 0.3 cm³ of the 0.35 cm³
 // difference). It is held under 7% so that a regression of the surface fails too.
+// The mass itself (the particle count) is not kept as well: reseeding's thinning of
+// cells crowded past max_particles_per_cell = 16 deletes 4.9% of the particles in the
+// splash (measured 2026-12-17), and the liquid reading passes because the rest spread
+// ~7% below the seeding density; with a cap of 32 none is deleted and the reading grows
+// 9.8% (README, limitations). The loss is held under 6% so that it cannot grow unseen.
 #include "physics_util.h"
 
 #include <gtest/gtest.h>
@@ -25,6 +30,7 @@ fluid:
     - box: {min: [0, 0, 0], max: [0.03, 0.03, 0.01]}
 )";
     Simulation sim(test::sceneFrom(scene));
+    const double n0 = double(sim.particles().size());
     test::runUntil(sim, 0.01);
     const double v0 = sim.fluidVolume(), liquid0 = sim.liquidVolume();
     double worst = 0, worstLiquid = 0;
@@ -38,6 +44,10 @@ fluid:
                 "level set %.4g -> %.4g m^3 (%+.2f%%, worst %.1f%%)\n",
                 liquid0, sim.liquidVolume(), 100 * liquidDrift, 100 * worstLiquid, v0,
                 sim.fluidVolume(), 100 * drift, 100 * worst);
+    const double particleLoss = 1 - double(sim.particles().size()) / n0;
+    std::printf("dam break: particles %.0f -> %zu (%.2f%% deleted by reseeding's thinning)\n", n0,
+                sim.particles().size(), 100 * particleLoss);
     EXPECT_LT(std::abs(liquidDrift), 0.03);
     EXPECT_LT(std::abs(drift), 0.07);
+    EXPECT_LT(particleLoss, 0.06);
 }
