@@ -17,12 +17,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 namespace capillary {
 namespace {
 
 constexpr double kDx = 1e-3;
 constexpr double kSurface = 0.010;  // m, the free surface's height
+constexpr double kFloorTop = 0.004;  // m, the floor's upper face (the scene's first box)
+constexpr double kWallFront = 0.012; // m, the wall's front face (the scene's second box)
 
 Scene edgeScene() {
     return test::sceneFrom(R"(
@@ -40,6 +43,7 @@ struct EdgeSetup {
     openvdb::MaskGrid::Ptr band = openvdb::MaskGrid::create();
     openvdb::FloatGrid::Ptr phi = openvdb::FloatGrid::create(float(3 * kDx));
     std::array<openvdb::FloatGrid::Ptr, 3> weights;
+    std::unique_ptr<FluidCellIndex> cells;
 
     EdgeSetup() {
         band->setTransform(g.transform());
@@ -50,6 +54,7 @@ struct EdgeSetup {
         for (auto it = band->cbeginValueOn(); it; ++it)
             phi->tree().setValue(it.getCoord(), float(g.cellCenter(it.getCoord())[1] - kSurface));
         weights = computeFaceWeights(g, solids, *band);
+        cells = std::make_unique<FluidCellIndex>(FluidCellIndex::build(g, *phi, weights, *band));
     }
 };
 
@@ -57,12 +62,11 @@ TEST(VelocityExtrapolation, AUniformStreamContinuesUniformIntoTheSolids) {
     // u = (U, 0, W) in the water: inside the (static) solids the tangential components
     // keep the stream's value and the normal ones are the solid's, 0.
     const EdgeSetup s;
-    const FluidCellIndex cells = FluidCellIndex::build(s.g, *s.phi, s.weights, *s.band);
     MacVelocity u = MacVelocity::create(s.g, *s.band);
     const double stream[3] = {0.5, 0.0, -0.25};
     for (int a = 0; a < 3; ++a)
         for (auto it = u.comp[a]->beginValueOn(); it; ++it) it.setValue(float(stream[a]));
-    extrapolateVelocity(s.g, s.solids, s.weights, cells, 4, /*noSlip=*/false, u);
+    extrapolateVelocity(s.g, s.solids, s.weights, *s.cells, 4, /*noSlip=*/false, u);
 
     double worst = 0;
     int solidFaces = 0;
@@ -77,7 +81,7 @@ TEST(VelocityExtrapolation, AUniformStreamContinuesUniformIntoTheSolids) {
             if (phi > 0 || phi < -kDx) continue;
             // Normal: a y-face in the floor clear of the wall, a z-face in the wall above
             // the floor (the faces inside both take the nearer solid's normal).
-            const bool normal = (a == 1 && x[2] < 0.012) || (a == 2 && x[1] > 0.004);
+            const bool normal = (a == 1 && x[2] < kWallFront) || (a == 2 && x[1] > kFloorTop);
             const double expected = normal ? 0.0 : stream[a];
             worst = std::max(worst, std::abs(it.getValue() - expected));
             ++solidFaces;
@@ -90,12 +94,11 @@ TEST(VelocityExtrapolation, AUniformStreamContinuesUniformIntoTheSolids) {
 
 TEST(VelocityExtrapolation, AboveTheFreeSurfaceALinearFieldContinues) {
     const EdgeSetup s;
-    const FluidCellIndex cells = FluidCellIndex::build(s.g, *s.phi, s.weights, *s.band);
     MacVelocity u = MacVelocity::create(s.g, *s.band);
     const double shear = 100.0;  // 1/s
     for (auto it = u.comp[0]->beginValueOn(); it; ++it)
         it.setValue(float(shear * s.g.faceCenter(it.getCoord(), 0)[1]));
-    extrapolateVelocity(s.g, s.solids, s.weights, cells, 4, /*noSlip=*/false, u);
+    extrapolateVelocity(s.g, s.solids, s.weights, *s.cells, 4, /*noSlip=*/false, u);
 
     // The x-faces one row above the surface, clear of the wall and the domain's sides.
     auto acc = u.comp[0]->getConstAccessor();
