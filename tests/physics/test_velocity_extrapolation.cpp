@@ -14,6 +14,7 @@
 #include "capillary/grid/fluid_cell_index.h"
 #include "capillary/grid/velocity_extrapolation.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -24,16 +25,16 @@ namespace {
 
 constexpr double kDx = 1e-3;
 constexpr double kSurface = 0.010;  // m, the free surface's height
-constexpr double kFloorTop = 0.004;  // m, the floor's upper face (the scene's first box)
-constexpr double kWallFront = 0.012; // m, the wall's front face (the scene's second box)
+constexpr double kFloorTop = 0.004;  // m, the floor's upper face (the first box)
+constexpr double kWallFront = 0.012; // m, the wall's front face (the second box)
 
 Scene edgeScene() {
-    return test::sceneFrom(R"(
-domain: {min: [0, 0, 0], max: [0.016, 0.016, 0.016], dx: 0.001}
+    return test::sceneFrom(fmt::format(R"(
+domain: {{min: [0, 0, 0], max: [0.016, 0.016, 0.016], dx: {}}}
 colliders:
-  - box: {min: [-0.01, -0.01, -0.01], max: [0.03, 0.004, 0.03]}
-  - box: {min: [-0.01, -0.01, 0.012], max: [0.03, 0.03, 0.03]}
-)");
+  - box: {{min: [-0.01, -0.01, -0.01], max: [0.03, {}, 0.03]}}
+  - box: {{min: [-0.01, -0.01, {}], max: [0.03, 0.03, 0.03]}}
+)", kDx, kFloorTop, kWallFront));
 }
 
 struct EdgeSetup {
