@@ -106,12 +106,14 @@ TEST(MovingCollider, TranslatingTrayCarriesPuddleAtRest) {
                 "rms %.3g m/s (%.2f%% of U), mean u %.5f m/s, %zu particle-substeps inside a solid\n",
                 U, end, moving.substeps, moving.maxRelativeSpeed, 100 * moving.maxRelativeSpeed / U,
                 moving.rmsRelativeSpeed, 100 * moving.rmsRelativeSpeed / U, moving.meanVelocity, moving.inside);
-    // Not the 1% of U (README, limitations): measured rms 1.69% and max 17.7% of U,
-    // against rms 0.26% and max 2.3% with the tray at rest. The bounds hold what is
-    // measured, with a margin, so that a regression fails.
-    EXPECT_LT(moving.rmsRelativeSpeed, 0.025 * U);
+    // The bound: every particle's speed relative to the tray under 1% of U after
+    // 0.5 s. Measured 2026-12-17: max 0.87%, rms 0.18% of U (0.76%, 0.14% at rest). With
+    // the linear continuation of the velocity into the solids that the free-slip ghost
+    // replaced (grid/velocity_extrapolation.h) it was max 17.7%, rms 1.69%: the concave
+    // edge of floor and front wall amplified the correction's noise transfer by transfer.
+    EXPECT_LT(moving.maxRelativeSpeed, 0.01 * U);
+    EXPECT_LT(moving.rmsRelativeSpeed, 0.005 * U);
     EXPECT_NEAR(moving.meanVelocity, U, 0.005 * U);
-    EXPECT_LT(moving.maxRelativeSpeed, 0.25 * U);
     EXPECT_LT(rest.rmsRelativeSpeed, 0.005 * U);
     EXPECT_EQ(moving.inside, 0u);
 }

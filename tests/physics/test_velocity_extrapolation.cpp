@@ -5,6 +5,8 @@
 // - A uniform stream is continued uniform into the solids: their faces' tangential
 //   components keep its value, the normal ones take the solid's (0) — the free-slip
 //   ghost of a Galilean flow.
+// - Inside a solid a shear along it is mirrored, not continued: the free-slip ghost has
+//   no normal gradient of the tangential velocity at the wall (zero shear stress).
 // - Above the free surface the first layer continues a linear field exactly (a shear
 //   u_x = s·y: the APIC angular momentum of a free ball depends on it).
 #include "physics_util.h"
@@ -59,6 +61,15 @@ struct EdgeSetup {
     }
 };
 
+// The shear u_x = s·y (s in 1/s) on every x-face, then extrapolated (inviscid).
+MacVelocity extrapolatedShear(const EdgeSetup& s, double shear) {
+    MacVelocity u = MacVelocity::create(s.g, *s.band);
+    for (auto it = u.comp[0]->beginValueOn(); it; ++it)
+        it.setValue(float(shear * s.g.faceCenter(it.getCoord(), 0)[1]));
+    extrapolateVelocity(s.g, s.solids, s.weights, *s.cells, 4, /*noSlip=*/false, u);
+    return u;
+}
+
 TEST(VelocityExtrapolation, AUniformStreamContinuesUniformIntoTheSolids) {
     // u = (U, 0, W) in the water: inside the (static) solids the tangential components
     // keep the stream's value and the normal ones are the solid's, 0.
@@ -93,14 +104,35 @@ TEST(VelocityExtrapolation, AUniformStreamContinuesUniformIntoTheSolids) {
     EXPECT_LT(worst, 1e-6);
 }
 
+TEST(VelocityExtrapolation, InsideTheSolidsAShearAlongTheWallIsMirrored) {
+    // u_x = s·y in the water above the floor (y > 4 mm): the floor's x-faces half a
+    // voxel deep must read the water's value half a voxel above the floor, s·(y_floor +
+    // dx/2), not the linear continuation s·(y_floor − dx/2).
+    const EdgeSetup s;
+    const double shear = 100.0;  // 1/s
+    const MacVelocity u = extrapolatedShear(s, shear);
+    auto acc = u.comp[0]->getConstAccessor();
+    const int j = int(std::floor(kFloorTop / kDx)) - 1;  // the row half a voxel deep
+    const double mirrored = shear * (kFloorTop + 0.5 * kDx);
+    double worst = 0;
+    int faces = 0;
+    for (int i = 2; i < 14; ++i)
+        for (int k = 2; k < int(kWallFront / kDx) - 2; ++k) {
+            const openvdb::Coord c(i, j, k);
+            worst = std::max(worst, std::abs(acc.getValue(c) - mirrored));
+            ++faces;
+        }
+    std::printf("floor faces half a voxel deep: %d, largest error against the mirror %.3e m/s "
+                "(mirror %.3f, linear continuation %.3f m/s)\n",
+                faces, worst, mirrored, shear * (kFloorTop - 0.5 * kDx));
+    ASSERT_GT(faces, 50);
+    EXPECT_LT(worst, 1e-6);
+}
+
 TEST(VelocityExtrapolation, AboveTheFreeSurfaceALinearFieldContinues) {
     const EdgeSetup s;
-    MacVelocity u = MacVelocity::create(s.g, *s.band);
     const double shear = 100.0;  // 1/s
-    for (auto it = u.comp[0]->beginValueOn(); it; ++it)
-        it.setValue(float(shear * s.g.faceCenter(it.getCoord(), 0)[1]));
-    extrapolateVelocity(s.g, s.solids, s.weights, *s.cells, 4, /*noSlip=*/false, u);
-
+    const MacVelocity u = extrapolatedShear(s, shear);
     // The x-faces one row above the surface, clear of the wall and the domain's sides.
     auto acc = u.comp[0]->getConstAccessor();
     const int j = int(std::floor(kSurface / kDx));  // the first row of air cells

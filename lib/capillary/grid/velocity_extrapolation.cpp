@@ -11,6 +11,11 @@ namespace {
 using openvdb::Coord;
 using openvdb::FloatGrid;
 
+// Solid faces this deep (voxels) take the free-slip ghost: a particle at a solid's
+// surface samples faces up to one voxel inside it (trilinear, staggered by half a
+// voxel), and 1.5 covers walls that are not on grid planes.
+constexpr double kMirroredDepthVoxels = 1.5;
+
 // Step 1: a valid-mask grid (value 1 valid, 0 not) on the component's topology.
 openvdb::Int32Grid::Ptr validFaces(int a, const FloatGrid& w, const FluidCellIndex& cells,
                                    const FloatGrid& u) {
@@ -125,16 +130,22 @@ void extrapolateVelocity(const GridGeometry& g, const SolidSet& solids,
                 const openvdb::Vec3d x = g.faceCenter(c, a);
                 // A closed face lying in a solid's surface (|φs| at roundoff) is a solid
                 // face too, as geometry/solid_fractions.h closes it.
-                if (solids.empty() || solids.phi(x) > solidSurfaceTolerance(g.dx())) continue;
+                if (solids.empty()) continue;
+                const double phiS = solids.phi(x);
+                if (phiS > solidSurfaceTolerance(g.dx())) continue;
                 if (noSlip) {
                     it.setValue(float(solids.velocity(x)[a]));
                     continue;
                 }
+                // The free-slip ghost (header): the fluid's velocity at the mirror image
+                // of the face in the solid's surface, for the faces that particles at
+                // the surface sample; deeper ones keep the breadth-first value.
+                const openvdb::Vec3d n = solids.normal(x, 0.25 * g.dx());
                 openvdb::Vec3d s = c.asVec3d();
                 s[a] -= 0.5;
+                if (phiS > -kMirroredDepthVoxels * g.dx()) s = g.worldToIndex(x - 2 * phiS * n);
                 const openvdb::Vec3d v = sampler.velocity(s);
                 const openvdb::Vec3d us = solids.velocity(x);
-                const openvdb::Vec3d n = solids.normal(x, 0.25 * g.dx());
                 it.setValue(float(v[a] - (v - us).dot(n) * n[a]));
             }
         });

@@ -17,10 +17,17 @@
 //    part of the velocity relative to the solid is removed,
 //        u ← u − ((u − u_s)·n) n,
 //    so the fluid can slide along a solid but not enter it (n the solid normal; on a
-//    wall face n = e_a, so u_a = u_s,a = 0). With `noSlip` (a viscous fluid) the faces
-//    inside a solid take the solid's velocity whole, u ← u_s, so that grid→particle
-//    transfer and advection near the solid see the no-slip wall the viscosity step
-//    imposed, not an inviscid slip velocity.
+//    wall face n = e_a, so u_a = u_s,a = 0). Within 1.5 voxels of the solid's surface u
+//    is first read at the face's mirror image x − 2φs n in the fluid: the free-slip
+//    ghost, whose tangential part has no normal gradient at the wall (zero shear
+//    stress), in place of step 2's linear continuation 2u₁ − u₂ — a shear continued
+//    into a wall, which at a concave edge (floor and wall) grows from transfer to
+//    transfer: measured on a puddle in a tray translating at 0.5 m/s, the linear
+//    ghost let its speed relative to the tray reach 17.7% of the tray's (rms 1.69%),
+//    the mirror 0.87% (rms 0.18%), docs/validation.md. With `noSlip` (a viscous fluid)
+//    the faces inside a solid take the solid's velocity whole, u ← u_s, so that
+//    grid→particle transfer and advection near the solid see the no-slip wall the
+//    viscosity step imposed, not an inviscid slip velocity.
 #pragma once
 
 #include "capillary/geometry/solid_set.h"
