@@ -150,7 +150,8 @@ void runStable(double theta, int maxPerCell, double lossBound, double volumeRead
 // thinning of cells crowded past max_particles_per_cell then deletes liquid in bursts.
 // With 64 per cell (as the 10 m/s sweep, test_contact_sweep.cpp) nothing is thinned,
 // so "particles lost < 3%" says that no particle leaves otherwise (domain, solids) and
-// the stability bounds are the test. The default cap's loss is the disabled test below.
+// the stability bounds are the test (measured 2026-12-17: KE max 1.55e-8 J, none lost,
+// level-set reading +219%). The default cap's loss is the disabled test below.
 TEST(SessileDrop, FullWettingFilmStaysBoundedForTwoThousandSubsteps) { runStable(0, 64, 0.03, 3.0); }
 TEST(SessileDrop, NeutralWallStaysBoundedForTwoThousandSubsteps) { runStable(90, 16, 0.03, 0.12); }
 
