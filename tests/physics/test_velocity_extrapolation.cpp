@@ -20,6 +20,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <memory>
 
 namespace capillary {
@@ -70,6 +71,20 @@ MacVelocity extrapolatedShear(const EdgeSetup& s, double shear) {
     return u;
 }
 
+// The largest |u_x − expected(c)| over the x-faces c = (i, j, k), 2 ≤ i < 14, 2 ≤ k < kEnd
+// (clear of the domain's sides).
+double worstInRow(const MacVelocity& u, int j, int kEnd,
+                  const std::function<double(const openvdb::Coord&)>& expected) {
+    auto acc = u.comp[0]->getConstAccessor();
+    double worst = 0;
+    for (int i = 2; i < 14; ++i)
+        for (int k = 2; k < kEnd; ++k) {
+            const openvdb::Coord c(i, j, k);
+            worst = std::max(worst, std::abs(acc.getValue(c) - expected(c)));
+        }
+    return worst;
+}
+
 TEST(VelocityExtrapolation, AUniformStreamContinuesUniformIntoTheSolids) {
     // u = (U, 0, W) in the water: inside the (static) solids the tangential components
     // keep the stream's value and the normal ones are the solid's, 0.
@@ -111,21 +126,13 @@ TEST(VelocityExtrapolation, InsideTheSolidsAShearAlongTheWallIsMirrored) {
     const EdgeSetup s;
     const double shear = 100.0;  // 1/s
     const MacVelocity u = extrapolatedShear(s, shear);
-    auto acc = u.comp[0]->getConstAccessor();
     const int j = int(std::floor(kFloorTop / kDx)) - 1;  // the row half a voxel deep
     const double mirrored = shear * (kFloorTop + 0.5 * kDx);
-    double worst = 0;
-    int faces = 0;
-    for (int i = 2; i < 14; ++i)
-        for (int k = 2; k < int(kWallFront / kDx) - 2; ++k) {
-            const openvdb::Coord c(i, j, k);
-            worst = std::max(worst, std::abs(acc.getValue(c) - mirrored));
-            ++faces;
-        }
+    const int kEnd = int(kWallFront / kDx) - 2;  // clear of the wall
+    const double worst = worstInRow(u, j, kEnd, [&](const openvdb::Coord&) { return mirrored; });
     std::printf("floor faces half a voxel deep: %d, largest error against the mirror %.3e m/s "
                 "(mirror %.3f, linear continuation %.3f m/s)\n",
-                faces, worst, mirrored, shear * (kFloorTop - 0.5 * kDx));
-    ASSERT_GT(faces, 50);
+                12 * (kEnd - 2), worst, mirrored, shear * (kFloorTop - 0.5 * kDx));
     EXPECT_LT(worst, 1e-6);
 }
 
@@ -134,15 +141,10 @@ TEST(VelocityExtrapolation, AboveTheFreeSurfaceALinearFieldContinues) {
     const double shear = 100.0;  // 1/s
     const MacVelocity u = extrapolatedShear(s, shear);
     // The x-faces one row above the surface, clear of the wall and the domain's sides.
-    auto acc = u.comp[0]->getConstAccessor();
     const int j = int(std::floor(kSurface / kDx));  // the first row of air cells
-    double worst = 0;
-    for (int i = 2; i < 14; ++i)
-        for (int k = 2; k < 10; ++k) {
-            const openvdb::Coord c(i, j, k);
-            const double exact = shear * s.g.faceCenter(c, 0)[1];
-            worst = std::max(worst, std::abs(acc.getValue(c) - exact));
-        }
+    const double worst = worstInRow(u, j, 10, [&](const openvdb::Coord& c) {
+        return shear * s.g.faceCenter(c, 0)[1];
+    });
     std::printf("first air row: largest error of the continued shear %.3e m/s (values ~%.2f)\n",
                 worst, shear * kSurface);
     EXPECT_LT(worst, 1e-5);

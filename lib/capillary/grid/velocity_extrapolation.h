@@ -24,7 +24,10 @@
 //    into a wall, which at a concave edge (floor and wall) grows from transfer to
 //    transfer: measured on a puddle in a tray translating at 0.5 m/s, the linear
 //    ghost let its speed relative to the tray reach 17.7% of the tray's (rms 1.69%),
-//    the mirror 0.87% (rms 0.18%), docs/validation.md. With `noSlip` (a viscous fluid)
+//    the mirror 0.87% (rms 0.18%), docs/validation.md. (Simplified: the image's
+//    velocity is taken whole, not relative to the solid there, so a rotating solid's
+//    ω × 2φs n between face and image is not corrected — at most 3 voxels × ω.)
+//    With `noSlip` (a viscous fluid)
 //    the faces inside a solid take the solid's velocity whole, u ← u_s, so that
 //    grid→particle transfer and advection near the solid see the no-slip wall the
 //    viscosity step imposed, not an inviscid slip velocity.
