@@ -149,9 +149,10 @@ int main(int argc, char** argv) {
         if (!quiet)
             fmt::print(stderr,
                        "capillary-sdf: band {} voxels at dx {} m: {} active voxels, {} candidate leaves "
-                       "({} skipped), {} queries, {} rim voxels cut, {:.2f} s\n",
+                       "({} skipped), {} queries ({} signed by the winding number), {} rim voxels cut, "
+                       "{:.2f} s\n",
                        band, dx, stats.activeVoxels, stats.candidateLeaves, stats.skippedLeaves,
-                       stats.queries, stats.rimCutVoxels, stats.seconds);
+                       stats.queries, stats.windingSigns, stats.rimCutVoxels, stats.seconds);
 
         velocity->setName("velocity");  // at voxel centres (not staggered), m/s
 

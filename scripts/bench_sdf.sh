@@ -20,8 +20,8 @@ uptime
 lscpu | grep -i 'model name' || true
 # man.off is 1 unit tall along z, centred: scale 1.8 puts the top of the head at z = 0.9 m.
 head_box="-0.05,-0.05,0.8,0.05,0.05,0.9"
-echo "| dx (mm) | band | active voxels | queries | SDF build (s) | total wall (s) |"
-echo "|---:|---|---:|---:|---:|---:|"
+echo "| dx (mm) | band | active voxels | queries | signed by winding number | SDF build (s) | total wall (s) |"
+echo "|---:|---|---:|---:|---:|---:|---:|"
 for dx in 0.001 0.0005; do
   for mode in full local; do
     args=("$mesh" --scale 1.8 --dx "$dx" --band 3 --out "$out/man.vdb")
@@ -32,9 +32,10 @@ for dx in 0.001 0.0005; do
     line=$(grep ' active voxels' <<<"$log")
     active=$(sed -E 's/.*: ([0-9]+) active voxels.*/\1/' <<<"$line")
     queries=$(sed -E 's/.* ([0-9]+) queries.*/\1/' <<<"$line")
+    winding=$(sed -E 's/.*\(([0-9]+) signed by the winding number.*/\1/' <<<"$line")
     secs=$(sed -E 's/.* ([0-9.]+) s$/\1/' <<<"$line")
-    printf '| %s | %s | %s | %s | %s | %.2f |\n' "$(awk "BEGIN{print $dx*1000}")" "$mode" \
-      "$active" "$queries" "$secs" "$(awk "BEGIN{print $t1-$t0}")"
+    printf '| %s | %s | %s | %s | %s | %s | %.2f |\n' "$(awk "BEGIN{print $dx*1000}")" "$mode" \
+      "$active" "$queries" "$winding" "$secs" "$(awk "BEGIN{print $t1-$t0}")"
   done
 done
 uptime

@@ -2,17 +2,20 @@
 // against OpenVDB's tools::meshToVolume on the same transform and band.
 // Reference and tolerance (issue 4): on the voxels active in both bands with
 // |φ_vdb| < 2.5·dx (meshToVolume's band edge is not exact), |φ − φ_vdb| ≤ 0.1·dx and the
-// signs agree — the issue asks for all of them. Measured: 1.3% of the compared voxels
-// differ by more (up to 2.2 dx) and 0.7% have opposite signs. Where the magnitudes
-// differ, the exact distance (brute force over all 34 986 triangles with OpenVDB's own
-// point–triangle routine) is ours at every voxel (to 1e-7 dx) and meshToVolume's at none,
-// so those are meshToVolume's errors, not ours: asserted exactly. The signs: man.off
-// intersects itself (CGAL's PMP::does_self_intersect says so); where the two signs
-// differ, the generalised winding number (> ½ inside, which has an answer in overlaps)
-// sides with ours at 62% and with meshToVolume at 38% — the pseudo-normal sign is wrong
-// at 0.27% of the band there, an open fault for self-intersecting meshes. Asserted: at
-// most 1% opposite signs, the winding number siding with ours more often. Off the band
-// the inactive values must have the sign of a ray-parity test (no tolerance).
+// signs agree — the issue asks for all of them. Where they do not, an independent
+// reference says which one is right, and it must be ours at every voxel:
+//   * magnitudes: the exact distance, brute force over all 34 986 triangles with
+//     OpenVDB's own point–triangle routine (measured 2026-12-17, meshToVolume without its
+//     renormalisation, see below: 0.16% of the compared voxels differ by more than
+//     0.1·dx, up to 0.55 dx; ours is exact at all, to 1e-7 dx, meshToVolume's at none);
+//   * signs: man.off intersects itself (CGAL's PMP::does_self_intersect says so), so the
+//     reference is the generalised winding number (> ½ inside, which has an answer in
+//     overlaps), brute force over all triangles (measured: 0.98% opposite signs, 0.45%
+//     with meshToVolume's default flags; the winding number with ours at all of them).
+//     Before the SDF took the winding number's sign where the closest triangle's sides
+//     are not clean (mesh_sdf.h), the pseudo-normal alone was wrong at 0.27% of the band.
+// Also: our sign is the winding number's at a sample of every 300th compared voxel, and
+// off the band the inactive values have the sign of a ray-parity test (no tolerance).
 #include "capillary/geometry/mesh_sdf.h"
 #include "mesh_test_util.h"
 
@@ -37,10 +40,14 @@ TEST(MeshSdfMan, AgreesWithOpenVdbMeshToVolume) {
     std::vector<openvdb::Vec3I> tris;
     for (const auto& p : m.points) pts.push_back(xform->worldToIndex(p));
     for (const auto& t : m.triangles) tris.emplace_back(t[0], t[1], t[2]);
-    std::vector<openvdb::Vec4I> quads;
+    // Without its two clean-up steps, which alter the distances near self-intersections
+    // on purpose ("smooths out bumps caused by self intersecting or overlapping portions
+    // of the mesh"): with them, 1.5% of the compared voxels differ by more than 0.1 dx
+    // (up to 2.4 dx, ours exact at all of them); without, 0.16% (up to 0.55 dx).
+    const int flags = openvdb::tools::DISABLE_INTERSECTING_VOXEL_REMOVAL | openvdb::tools::DISABLE_RENORMALIZATION;
     auto ref = openvdb::tools::meshToVolume<openvdb::FloatGrid>(
         openvdb::tools::QuadAndTriangleDataAdapter<openvdb::Vec3s, openvdb::Vec3I>(pts, tris), *xform,
-        3.0f, 3.0f);
+        3.0f, 3.0f, flags);
 
     // Where the two signs differ, a ray-parity test says which one is right: man.off
     // intersects itself (CGAL finds it), and inside an overlap the signs may differ.
@@ -74,13 +81,17 @@ TEST(MeshSdfMan, AgreesWithOpenVdbMeshToVolume) {
         }
         return omega / (4 * M_PI);
     };
-    int64_t oursWinding = 0, refWinding = 0;
+    int64_t oursWinding = 0, refWinding = 0, sampled = 0, sampledWrong = 0;
     int64_t oursExact = 0, refExact = 0;
     double oursWorst = 0;
     for (auto it = ours->cbeginValueOn(); it; ++it) {
         float r;
         if (!racc.probeValue(it.getCoord(), r) || std::abs(r) >= 2.5 * dx) continue;
         ++both;
+        if (both % 300 == 0) {
+            ++sampled;
+            sampledWrong += (*it < 0) != (windingNumber(xform->indexToWorld(it.getCoord())) > 0.5);
+        }
         if ((*it < 0) != (r < 0) && std::abs(r) > 1e-6 * dx) {
             ++signs;
             const bool inside = meshtest::insideByParity(xform->indexToWorld(it.getCoord()), dir, m.points, m.triangles);
@@ -106,6 +117,9 @@ TEST(MeshSdfMan, AgreesWithOpenVdbMeshToVolume) {
     std::printf("  where the signs differ (%lld voxels), the winding number (> 1/2 inside) sides with "
                 "ours at %lld and with meshToVolume at %lld\n",
                 (long long)signs, (long long)oursWinding, (long long)refWinding);
+    std::printf("  sample of %lld compared voxels: %lld signs differ from the winding number's; %lld queries "
+                "of the band signed by the winding number\n",
+                (long long)sampled, (long long)sampledWrong, (long long)st.windingSigns);
     std::printf("  man: %zu triangles; ours %lld active voxels in %.3f s (%lld queries); meshToVolume %lld; "
                 "compared %lld, max |diff| where the signs agree %.4f dx, %lld voxels beyond 0.1 dx; sign "
                 "disagreements %lld (ray parity sides with ours at %lld, with meshToVolume at %lld)\n",
@@ -113,13 +127,14 @@ TEST(MeshSdfMan, AgreesWithOpenVdbMeshToVolume) {
                 (long long)ref->activeVoxelCount(), (long long)both, maxDiff / dx, (long long)beyond, (long long)signs,
                 (long long)oursRight, (long long)refRight);
     EXPECT_GT(both, int64_t(0.9 * double(ref->activeVoxelCount()) * 5.0 / 6.0));
-    // See the header. Measured 2026-12-14: 8005 voxels (1.3%) beyond 0.1 dx, all
-    // exact in ours; 4381 (0.7%) opposite signs, 2728 : 1653 for ours by winding number.
+    // See the header. Measured 2026-12-17: 942 voxels (0.16%) beyond 0.1 dx, all exact
+    // in ours; 5942 (0.98%) opposite signs, all ours by the winding number.
     EXPECT_EQ(oursExact, beyond);  // every magnitude difference is meshToVolume's
     EXPECT_LT(oursWorst, 1e-3 * dx);
-    EXPECT_LE(double(signs), 1e-2 * double(both));
-    EXPECT_GT(oursWinding, refWinding);
-    EXPECT_GT(oursRight, refRight);
+    EXPECT_EQ(oursWinding, signs);  // every sign difference is meshToVolume's
+    EXPECT_GT(sampled, 1000);
+    EXPECT_EQ(sampledWrong, 0);
+    EXPECT_GT(st.windingSigns, 0);
 
     // Deep inside and far outside (inactive values, flood-filled): the sign of a ray-parity
     // inside test, on a lattice over the bounding box.

@@ -184,12 +184,19 @@ void ColliderMotion::loadSequence(const LoadMeshOptions& options) {
         } catch (const Error& e) {
             throw Error(name_, fmt::format("{} (frame {}): {}", file, k, withoutWhere(e)));
         }
+        // One frame that intersects itself (or was not checked) marks the sequence, so
+        // that the SDF signs every pose by the winding number where needed (mesh_sdf.h).
+        const int check = k == q.first ? frame.selfIntersectionCheck
+                                       : (rest_.selfIntersectionCheck == 1 || frame.selfIntersectionCheck == 1
+                                              ? 1
+                                              : std::min(rest_.selfIntersectionCheck, frame.selfIntersectionCheck));
         if (k == q.first) {
             rest_ = frame;
         } else {
             const std::string diff = topologyDifference(rest_, frame);
             CAPILLARY_REQUIRE(diff.empty(), name_, fmt::format("{} (frame {}): {}", file, k, diff));
         }
+        rest_.selfIntersectionCheck = check;
         framePoints_.push_back(std::move(frame.points));
         if (k == q.last) break;  // (not k <= last in the loop: last may be INT_MAX)
     }

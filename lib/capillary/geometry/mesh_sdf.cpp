@@ -2,6 +2,7 @@
 #include "capillary/geometry/mesh_sdf.h"
 
 #include "capillary/core/error.h"
+#include "capillary/geometry/winding_number.h"
 
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
@@ -13,6 +14,7 @@
 #include <openvdb/tools/SignedFloodFill.h>
 #include <openvdb/tree/LeafManager.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -67,11 +69,55 @@ struct MeshSdf::Impl {
     std::vector<char> vertexBorder;
     int64_t borderEdges = 0;
 
+    // A closed mesh that intersects itself (or was not checked): the winding number, the
+    // triangles around each point (CSR), and which triangles have clean sides — −1 not
+    // yet known, 0 no, 1 yes; filled lazily, only for the triangles a query lands on.
+    std::unique_ptr<WindingNumber> winding;
+    std::vector<uint32_t> pointFaceStart, pointFaces;
+    std::unique_ptr<std::atomic<int8_t>[]> cleanState;
+
     struct Query {
         ClosestPoint c;
         double phi = 0;
         Hint hint;
+        bool signByWinding = false;  // the pseudo-normal's sign was not trusted
     };
+
+    // Triangle f has clean sides when no triangle sharing none of its corners crosses it
+    // and the winding number on it (without it) lies between 0 and 1: outside it is 0,
+    // inside 1, so the side of it a point is on is the point's inside or outside.
+    bool triangleClean(int64_t f) const {
+        const int8_t known = cleanState[size_t(f)].load(std::memory_order_relaxed);
+        if (known >= 0) return known == 1;
+        const auto& t = mesh.triangles[size_t(f)];
+        std::vector<Tree::Primitive_id> hits;
+        tree.all_intersected_primitives(triangles[size_t(f)], std::back_inserter(hits));
+        bool clean = true;
+        for (const auto& h : hits) {
+            const auto& u = mesh.triangles[size_t(h - triangles.begin())];
+            const bool sharesCorner = std::any_of(u.begin(), u.end(), [&](uint32_t c) {
+                return c == t[0] || c == t[1] || c == t[2];
+            });
+            if (!sharesCorner) {
+                clean = false;
+                break;
+            }
+        }
+        if (clean) {
+            const Vec3d centre = (mesh.points[t[0]] + mesh.points[t[1]] + mesh.points[t[2]]) / 3.0;
+            const double w = winding->at(centre, f);
+            clean = w > 0 && w < 1;
+        }
+        cleanState[size_t(f)].store(clean ? 1 : 0, std::memory_order_relaxed);
+        return clean;
+    }
+
+    // Every triangle around point v has clean sides.
+    bool pointClean(uint32_t v) const {
+        for (uint32_t i = pointFaceStart[v]; i < pointFaceStart[v + 1]; ++i)
+            if (!triangleClean(pointFaces[i])) return false;
+        return true;
+    }
 
     // Closest point and signed distance; `hint` (a previous answer) speeds the search.
     Query query(const Vec3d& x, const Hint* hint) const {
@@ -99,7 +145,25 @@ struct MeshSdf::Impl {
             n = vertexNormal[t[k]];
             r.c.onBorder = vertexBorder[t[k]];
         }
-        r.phi = n.dot(x - r.c.point) < 0 ? -r.c.distance : r.c.distance;
+        bool inside = n.dot(x - r.c.point) < 0;
+        // The feature's sides (mesh_sdf.h, "Sign"): an edge's or a vertex's through the
+        // triangles around its corners.
+        if (winding) {
+            bool clean;
+            if (zeros == 0) {
+                clean = triangleClean(f);
+            } else if (zeros == 1) {
+                const int k = b[0] <= kFeatureEps ? 0 : (b[1] <= kFeatureEps ? 1 : 2);
+                clean = pointClean(t[(k + 1) % 3]) && pointClean(t[(k + 2) % 3]);
+            } else {
+                clean = pointClean(t[b[0] > kFeatureEps ? 0 : (b[1] > kFeatureEps ? 1 : 2)]);
+            }
+            if (!clean) {
+                inside = winding->at(x) > 0.5;
+                r.signByWinding = true;
+            }
+        }
+        r.phi = inside ? -r.c.distance : r.c.distance;
         return r;
     }
 };
@@ -164,12 +228,29 @@ MeshSdf::MeshSdf(TriangleMesh mesh) : impl_(std::make_unique<Impl>()) {
     m.tree.insert(m.triangles.cbegin(), m.triangles.cend());
     m.tree.build();
     m.tree.accelerate_distance_queries();
+
+    // A closed mesh that may intersect itself: signs by the winding number where the
+    // closest feature's sides are not clean.
+    if (m.borderEdges == 0 && m.mesh.selfIntersectionCheck != 0) {
+        m.winding = std::make_unique<WindingNumber>(P, T);
+        m.pointFaceStart.assign(P.size() + 1, 0);
+        for (const auto& t : T)
+            for (uint32_t c : t) ++m.pointFaceStart[c + 1];
+        for (size_t v = 0; v < P.size(); ++v) m.pointFaceStart[v + 1] += m.pointFaceStart[v];
+        m.pointFaces.resize(3 * nf);
+        std::vector<uint32_t> next(m.pointFaceStart.begin(), m.pointFaceStart.end() - 1);
+        for (size_t f = 0; f < nf; ++f)
+            for (uint32_t c : T[f]) m.pointFaces[next[c]++] = uint32_t(f);
+        m.cleanState = std::make_unique<std::atomic<int8_t>[]>(nf);
+        for (size_t f = 0; f < nf; ++f) m.cleanState[f].store(-1, std::memory_order_relaxed);
+    }
 }
 
 MeshSdf::~MeshSdf() = default;
 
 const TriangleMesh& MeshSdf::mesh() const { return impl_->mesh; }
 bool MeshSdf::isClosed() const { return impl_->borderEdges == 0; }
+bool MeshSdf::signsByWindingNumber() const { return impl_->winding != nullptr; }
 int64_t MeshSdf::borderEdges() const { return impl_->borderEdges; }
 
 ClosestPoint MeshSdf::closestPoint(const Vec3d& x) const { return impl_->query(x, nullptr).c; }
@@ -284,7 +365,7 @@ openvdb::FloatGrid::Ptr MeshSdf::buildBand(const openvdb::math::Transform& trans
     }
 
     // 3. Fill the leaves in parallel.
-    std::atomic<int64_t> skipped{0}, queries{0}, rimCut{0};
+    std::atomic<int64_t> skipped{0}, queries{0}, rimCut{0}, windingSigns{0};
     const double halfDiagonal = 3.5 * std::sqrt(3.0) * dx;
     openvdb::tree::LeafManager<FloatTree> leaves(tree);
     // The surface fields: a leaf for each of φ's leaves that gets an active voxel, made
@@ -308,11 +389,12 @@ openvdb::FloatGrid::Ptr MeshSdf::buildBand(const openvdb::math::Transform& trans
             }
         };
         const Impl::Query centre = m.query(transform.indexToWorld(o.asVec3d() + Vec3d(3.5)), nullptr);
-        int64_t nq = 1, ncut = 0;
+        int64_t nq = 1, ncut = 0, nwinding = centre.signByWinding;
         if (centre.c.distance > width + halfDiagonal) {
             leaf.fill(centre.phi < 0 ? -background : background, false);
             skipped.fetch_add(1, std::memory_order_relaxed);
             queries.fetch_add(1, std::memory_order_relaxed);
+            windingSigns.fetch_add(nwinding, std::memory_order_relaxed);
             return;
         }
         const openvdb::MaskTree::LeafNodeType* rl = region ? region->probeConstLeaf(o) : nullptr;
@@ -343,6 +425,7 @@ openvdb::FloatGrid::Ptr MeshSdf::buildBand(const openvdb::math::Transform& trans
             const Impl::Query q = m.query(x, &hint);
             hint = q.hint;
             ++nq;
+            nwinding += q.signByWinding;
             rowBound = q.c.distance;
             rowSign = q.phi < 0 ? -1.f : 1.f;
             const float phi = float(q.phi);
@@ -358,6 +441,7 @@ openvdb::FloatGrid::Ptr MeshSdf::buildBand(const openvdb::math::Transform& trans
         }
         queries.fetch_add(nq, std::memory_order_relaxed);
         rimCut.fetch_add(ncut, std::memory_order_relaxed);
+        windingSigns.fetch_add(nwinding, std::memory_order_relaxed);
     });
 
     const int64_t candidateLeaves = int64_t(leaves.leafCount());
@@ -389,6 +473,7 @@ openvdb::FloatGrid::Ptr MeshSdf::buildBand(const openvdb::math::Transform& trans
         stats->skippedLeaves = skipped.load();
         stats->queries = queries.load();
         stats->rimCutVoxels = rimCut.load();
+        stats->windingSigns = windingSigns.load();
         stats->activeVoxels = int64_t(tree.activeVoxelCount());
         stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }

@@ -21,6 +21,18 @@
 // is not on the border, i.e. everywhere near the surface except around the rim. The
 // feature is found from the barycentrics of p (a weight ≤ 1e-7 puts p on an edge or
 // a vertex).
+// A closed mesh that intersects itself (TriangleMesh::selfIntersectionCheck ≠ 0: it does,
+// or was not checked) — a character's armpits, fingers in a fist: there the pseudo-normal
+// gives the side of the closest part, which may lie inside another part. The sign is
+// right whenever the closest feature's triangles have clean sides — nothing crosses them
+// and the generalised winding number (winding_number.h) is 0 on their outside and 1 on
+// their inside — because the segment from x to p crosses no surface (any crossing would
+// be closer than p). Those triangles are found lazily, one AABB intersection query and
+// one winding number each, for the triangles queries land on; where the feature touches
+// one that is not clean, the sign is the winding number's (> ½ inside: a part overlapping
+// another is inside, the union of the parts is the solid). Not covered: two triangles
+// sharing a corner that fold through each other (the crossing test skips neighbours).
+// Open meshes keep the pseudo-normal (their winding number is not an integer).
 //
 // The band: voxels (centres at integer index coordinates of `transform`, a uniform
 // linear transform) with |φ| < halfWidthVoxels·dx are active and hold φ; the rest hold
@@ -81,6 +93,7 @@ struct SurfaceFields {
 
 struct BandStats {
     int64_t candidateLeaves = 0, skippedLeaves = 0, queries = 0, activeVoxels = 0, rimCutVoxels = 0;
+    int64_t windingSigns = 0;  // queries whose sign came from the winding number
     double seconds = 0;
 };
 
@@ -93,6 +106,7 @@ public:
 
     const TriangleMesh& mesh() const;
     bool isClosed() const;          // no border edges
+    bool signsByWindingNumber() const;  // closed and self-intersecting (or unchecked)
     int64_t borderEdges() const;
 
     ClosestPoint closestPoint(const openvdb::Vec3d& x) const;

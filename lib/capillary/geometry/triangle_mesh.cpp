@@ -192,13 +192,13 @@ TriangleMesh loadTriangleMesh(const std::string& path, double scale, const openv
         spdlog::info("{}: faces are wound inward (negative enclosed volume); reversed", path);
     }
 
-    // 6. Self-intersections: a warning (the SDF is still defined; its sign may be off
-    // inside the overlap).
+    // 6. Self-intersections: a warning (the SDF takes the winding number's sign near
+    // them, mesh_sdf.h).
     if (options.checkSelfIntersections) {
         m.selfIntersectionCheck = selfIntersects(m);
         if (m.selfIntersectionCheck == 1)
-            spdlog::warn("{}: the mesh intersects itself; the collider's inside/outside may be wrong "
-                         "near the intersections",
+            spdlog::warn("{}: the mesh intersects itself; where parts overlap, the collider is their "
+                         "union (signs from the winding number there)",
                          path);
         else if (m.selfIntersectionCheck < 0)
             spdlog::warn("{}: the mesh is not a manifold surface; self-intersections not checked", path);
