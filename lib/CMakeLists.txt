@@ -19,5 +19,5 @@ file(GLOB CAPILLARY_SOURCES CONFIGURE_DEPENDS
 add_library(capillary STATIC ${CAPILLARY_SOURCES})
 target_include_directories(capillary PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(capillary PUBLIC capillary_core PkgConfig::PETSC MPI::MPI_CXX
-  OpenVDB::openvdb TBB::tbb nlohmann_json::nlohmann_json CGAL::CGAL)
+  OpenVDB::openvdb TBB::tbb nlohmann_json::nlohmann_json CGAL::CGAL Eigen3::Eigen)
 target_compile_options(capillary PRIVATE -Wall -Wextra -Wno-deprecated-declarations)

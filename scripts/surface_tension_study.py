@@ -12,7 +12,7 @@ a substep is c dt_cap (solver.capillary_cfl = c, default 0.5).
            half of the frames, vs 2 sigma/R = 72 Pa; U* = max_speed sqrt(rho D/sigma), D = 2R.
   long     R/dx = 16, 24 (--long-res) for the simulated time of R/dx = 8's 200 substeps
            (18.4-18.6 ms; 560 and 1040 substeps in whole frames): equal time, not equal steps.
-  dt       R/dx = 8, capillary_cfl = 0.25, 0.5, 0.7, 1, 2, each for the simulated time of
+  dt       R/dx = 8, capillary_cfl = 0.25, 0.5, 0.7, 1, 2, 4, each for the simulated time of
            2000 substeps at c = 0.5 (1000 dt_cap = 186 ms; the CFL limit may cut steps).
   smooth   R/dx = 8, fluid.curvature.smoothing_iterations = 1, otherwise the dt c = 0.5 run.
   osc      R/dx = 8, 16, 24: union of spheres radius 0.95258 R at y = +-0.1 R (the mirror
@@ -305,7 +305,7 @@ def main():
     ap.add_argument("--only", default="static,long,dt,smooth,osc", help="comma-separated parts")
     ap.add_argument("--static-res", type=float, nargs="+", default=[8, 12.8, 16, 24])
     ap.add_argument("--long-res", type=float, nargs="+", default=[16, 24])
-    ap.add_argument("--dt-c", type=float, nargs="+", default=[0.25, 0.5, 0.7, 1, 2])
+    ap.add_argument("--dt-c", type=float, nargs="+", default=[0.25, 0.5, 0.7, 1, 2, 4])
     ap.add_argument("--osc-res", type=float, nargs="+", default=[8, 16, 24])
     ap.add_argument("--reuse", action="store_true", help="skip runs whose command already ran")
     args = ap.parse_args()

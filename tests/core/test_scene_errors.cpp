@@ -116,6 +116,8 @@ TEST(SceneErrors, ValuesOutOfRange) {
         {kDomain + "solver: {flip_ratio: 1.5}\n", "test.yaml:2: solver.flip_ratio",
          "expected a number in [0, 1]"},
         {kDomain + "solver: {flip_ratio: -0.1}\n", "test.yaml:2: solver.flip_ratio", "found -0.1"},
+        {kDomain + "fluid: {curvature: {fit_radius: 5}}\n", "test.yaml:2: fluid.curvature.fit_radius",
+         "found 5"},
         {kDomain + "solver:\n  max_particles_per_cell: 16\n  min_particles_per_cell: 20\n",
          "test.yaml:4: solver.min_particles_per_cell",
          "expected min_particles_per_cell <= max_particles_per_cell, found 20 > 16"},

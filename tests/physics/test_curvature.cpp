@@ -1,10 +1,16 @@
 // Curvature of a level set (levelset/curvature.h) against spheres and cylinders.
 //
-// Reference: for an exact signed distance φ to a sphere of radius R the level set through
-// a cell is a sphere of radius R + φ, so κ = 2/(R + φ) there (1/(R + φ) for a cylinder).
-// At the cells within one voxel of the surface the second-order central differences must
-// agree within 1% on average and 3% everywhere at R = 8 voxels (truncation error
-// O(dx²/R²)), and the clamp must bound |κ| at limit/dx.
+// References: the default, a paraboloid fitted to the interface crossings within 2 voxels,
+// measures the surface's own curvature, so every cell within one voxel of a sphere of
+// radius R must read 2/R (1/R for a cylinder). A paraboloid is not a sphere: the fit is
+// biased by O((dx/R)²), measured +2.2% at R = 8 voxels (max 4.6%) and +0.56% at 16 (max
+// 3.2%, a few cells whose nearest crossings are one-sided). Asserted: mean within 3% and
+// every cell within 5% at R = 8, 1% and 4% at 16, the bias falling at least 3× (second
+// order: 4×); the same at R = 8 beside a domain wall where φ is known only inside the
+// domain (the fit reads the mirror image), and for a cylinder. Central differences
+// (fit_radius 0) measure the level set through the cell, a sphere of radius R + φ for an
+// exact distance: κ = 2/(R + φ) there, within 1% on average and 3% everywhere (truncation
+// error O(dx²/R²)). The clamp must bound |κ| at limit/dx.
 #include "capillary/levelset/curvature.h"
 
 #include <gtest/gtest.h>
@@ -16,8 +22,11 @@ using namespace capillary;
 namespace {
 
 // The exact distance to a sphere (axis < 0) or to a cylinder along `axis`, radius R.
+// With `domainOnly`, cells outside the domain read as air (background), as a particle
+// SDF's do beyond the ~2 voxels its mirror images reach.
 openvdb::FloatGrid::Ptr exactSdf(const GridGeometry& g, double R, int axis,
-                                 const openvdb::Vec3d& centre = openvdb::Vec3d(0.0)) {
+                                 const openvdb::Vec3d& centre = openvdb::Vec3d(0.0),
+                                 bool domainOnly = false) {
     const double dx = g.dx();
     auto phi = openvdb::FloatGrid::create(float(3 * dx));
     phi->setTransform(g.transform());
@@ -30,7 +39,8 @@ openvdb::FloatGrid::Ptr exactSdf(const GridGeometry& g, double R, int axis,
                 openvdb::Vec3d x = g.transform()->indexToWorld(openvdb::Coord(i, j, k)) - centre;
                 if (axis >= 0) x[axis] = 0;
                 const double d = x.length() - R;
-                if (std::abs(d) < 3 * dx) acc.setValue({i, j, k}, float(d));
+                if (domainOnly && !g.insideDomain({i, j, k})) acc.setValueOff({i, j, k}, float(3 * dx));
+                else if (std::abs(d) < 3 * dx) acc.setValue({i, j, k}, float(d));
                 else acc.setValueOff({i, j, k}, float(d < 0 ? -3 * dx : 3 * dx));
             }
     return phi;
@@ -73,16 +83,62 @@ GridGeometry geometryAround(double halfExtent, double dx) {
 }  // namespace
 
 TEST(Curvature, SphereIsTwoOverR) {
+    // The paraboloid misses the sphere's ρ⁴/(8R³): a bias O((dx/R)²), +2% at R = 8 voxels.
+    const double dx = 1e-4;
+    double bias[2] = {0, 0};
+    for (int i = 0; i < 2; ++i) {
+        const double R = (8 << i) * dx;
+        const GridGeometry g = geometryAround(R + 4 * dx, dx);
+        const auto phi = exactSdf(g, R, -1, openvdb::Vec3d(0.3 * dx, 0.1 * dx, 0));
+        const auto kappa = computeCurvature(g, *phi, {});
+        const Stats s = compare(*phi, *kappa, dx, R, 2, -1, 0, /*atSurface=*/true);
+        std::printf("sphere R = %d dx, fitted: mean kappa/(2/R) = %.4f, max error %.2f%% over %d cells\n", 8 << i,
+                    s.mean, 100 * s.maxRelErr, s.n);
+        ASSERT_GT(s.n, 100);
+        EXPECT_NEAR(s.mean, 1.0, i == 0 ? 0.03 : 0.01);
+        EXPECT_LT(s.maxRelErr, i == 0 ? 0.05 : 0.04);
+        bias[i] = s.mean - 1;
+    }
+    EXPECT_LT(std::abs(bias[1]), std::abs(bias[0]) / 3);  // second order: 1/4
+}
+
+TEST(Curvature, DifferencesAreTheLevelSetsCurvature) {
     const double dx = 1e-4, R = 8 * dx;
     const GridGeometry g = geometryAround(12 * dx, dx);
     const auto phi = exactSdf(g, R, -1, openvdb::Vec3d(0.3 * dx, 0.1 * dx, 0));
-    const auto kappa = computeCurvature(g, *phi, {});
+    CurvatureParams p;
+    p.fitRadius = 0;
+    const auto kappa = computeCurvature(g, *phi, p);
     const Stats s = compare(*phi, *kappa, dx, R, 2);
-    std::printf("sphere R = 8 dx: mean kappa/(2/(R+phi)) = %.4f, max error %.2f%% over %d cells\n",
+    std::printf("sphere R = 8 dx, differences: mean kappa/(2/(R+phi)) = %.4f, max error %.2f%% over %d cells\n",
                 s.mean, 100 * s.maxRelErr, s.n);
     ASSERT_GT(s.n, 100);
     EXPECT_NEAR(s.mean, 1.0, 0.01);
     EXPECT_LT(s.maxRelErr, 0.03);
+}
+
+TEST(Curvature, FitBesideADomainWallReadsTheMirrorImage) {
+    // An octant: the sphere centred on the domain's corner, φ unknown (air) beyond it.
+    const double dx = 1e-4, R = 8 * dx;
+    const GridGeometry g({0, 0, 0}, {12 * dx, 12 * dx, 12 * dx}, dx);
+    const auto phi = exactSdf(g, R, -1, openvdb::Vec3d(0.0), /*domainOnly=*/true);
+    const auto kappa = computeCurvature(g, *phi, {});
+    // Only the cells inside the domain carry curvature the pressure uses.
+    Stats s;
+    auto k = kappa->getConstAccessor();
+    for (auto it = phi->cbeginValueOn(); it; ++it) {
+        if (std::abs(*it) >= dx || !g.insideDomain(it.getCoord())) continue;
+        const double v = k.getValue(it.getCoord()) / (2 / R);
+        s.mean += v;
+        s.maxRelErr = std::max(s.maxRelErr, std::abs(v - 1));
+        ++s.n;
+    }
+    s.mean /= std::max(1, s.n);
+    std::printf("octant R = 8 dx, fitted: mean kappa/(2/R) = %.4f, max error %.2f%% over %d cells\n", s.mean,
+                100 * s.maxRelErr, s.n);
+    ASSERT_GT(s.n, 50);
+    EXPECT_NEAR(s.mean, 1.0, 0.03);
+    EXPECT_LT(s.maxRelErr, 0.05);
 }
 
 TEST(Curvature, CylinderIsOneOverR) {
@@ -90,12 +146,12 @@ TEST(Curvature, CylinderIsOneOverR) {
     const GridGeometry g = geometryAround(12 * dx, dx);
     const auto phi = exactSdf(g, R, /*axis=*/2);
     const auto kappa = computeCurvature(g, *phi, {});
-    const Stats s = compare(*phi, *kappa, dx, R, 1, /*axis=*/2, /*axialCells=*/10);
-    std::printf("cylinder R = 8 dx: mean kappa/(1/(R+phi)) = %.4f, max error %.2f%%\n", s.mean,
+    const Stats s = compare(*phi, *kappa, dx, R, 1, /*axis=*/2, /*axialCells=*/10, /*atSurface=*/true);
+    std::printf("cylinder R = 8 dx, fitted: mean kappa/(1/R) = %.4f, max error %.2f%%\n", s.mean,
                 100 * s.maxRelErr);
     ASSERT_GT(s.n, 100);
-    EXPECT_NEAR(s.mean, 1.0, 0.01);
-    EXPECT_LT(s.maxRelErr, 0.03);
+    EXPECT_NEAR(s.mean, 1.0, 0.03);
+    EXPECT_LT(s.maxRelErr, 0.05);
 }
 
 TEST(Curvature, ClampedAtLimitOverDx) {
@@ -120,25 +176,10 @@ TEST(Curvature, SmoothingKeepsSphereCurvature) {
     const auto phi = exactSdf(g, R, -1);
     CurvatureParams p;
     p.smoothingIterations = 1;
+    p.fitRadius = 0;
     const auto kappa = computeCurvature(g, *phi, p);
     const Stats s = compare(*phi, *kappa, dx, R, 2);
     std::printf("sphere R = 8 dx, 1 smoothing pass: mean kappa/(2/(R+phi)) = %.4f, max error %.2f%%\n",
                 s.mean, 100 * s.maxRelErr);
     EXPECT_NEAR(s.mean, 1.0, 0.05);
-}
-
-TEST(Curvature, SurfaceAveragingKeepsSphereCurvature) {
-    // Averaging the interface values κ_Γ within 1 voxel gives every nearby cell the
-    // surface's own 2/R: within 1% on average and 3% everywhere at R = 8 voxels.
-    const double dx = 1e-4, R = 8 * dx;
-    const GridGeometry g = geometryAround(12 * dx, dx);
-    const auto phi = exactSdf(g, R, -1, openvdb::Vec3d(0.3 * dx, 0.1 * dx, 0));
-    CurvatureParams p;
-    p.averagingRadius = 1;
-    const auto kappa = computeCurvature(g, *phi, p);
-    const Stats s = compare(*phi, *kappa, dx, R, 2, -1, 0, /*atSurface=*/true);
-    std::printf("sphere R = 8 dx, averaged over 1 voxel: mean kappa/(2/R) = %.4f, max error %.2f%%\n",
-                s.mean, 100 * s.maxRelErr);
-    EXPECT_NEAR(s.mean, 1.0, 0.01);
-    EXPECT_LT(s.maxRelErr, 0.03);
 }

@@ -11,19 +11,20 @@
 //
 // Issue 7's targets and where this solver is (docs/surface-tension.md):
 //   cube volume within 2%         met for the liquid (Simulation::liquidVolume, the
-//                                 region the particles fill): at most 1.5% off, −0.7% at
-//                                 the end; asserted 2%. The level set lies the seeding
-//                                 inset (0.75 voxel) beyond that region, so its volume
-//                                 adds area × inset and falls as the cube's area does
-//                                 (6 → 4.84 V^⅔: −5.5% predicted, −5.8% measured; held
+//                                 region the particles fill): at most 1.72% off with the
+//                                 fitted curvature (1.5% with central differences);
+//                                 asserted 2%. The level set lies the seeding inset
+//                                 (0.75 voxel) beyond that region, so its volume adds
+//                                 area × inset and falls as the cube's area does
+//                                 (6 → 4.84 V^⅔: −5.5% predicted, −5.5% measured; held
 //                                 under 7%).
-//   static drop kinetic energy    measured: spurious currents fluctuate; the late peak is
-//   never above its early peak    4× the peak of the first 200 substeps (the 2000 cover
-//                                 0.19 s), volume within 3.9%. At capillary_cfl = 1 the
-//                                 energy grew ×7.8 and the volume 14%.
-// The static drop's assertions hold the measured levels with a margin, so that a
-// regression (or a blow-up, which grows by orders of magnitude) fails; its target stays
-// open.
+//   static drop kinetic energy    met since the paraboloid-fit curvature (2026-12-17):
+//   never above its early peak    after substep 200 the energy peaks at 1.86e-12 J
+//                                 against 5.2e-11 J before (the 2000 substeps cover
+//                                 0.19 s), volume within 0.47%, U* at the end 0.0018.
+//                                 With central differences the late peak was 4× the
+//                                 early one and the volume wandered 3.9%. Asserted: the
+//                                 late peak below the early one, volume within 2%.
 #include "drop_util.h"
 
 #include <gtest/gtest.h>
@@ -75,6 +76,6 @@ TEST(StaticDrop, BoundedForTwoThousandSubsteps) {
                 "200, %.3g J after; volume drift at most %.2f%%; U* at the end %.3g\n",
                 1e3 * sim.time(), earlyPeak, latePeak, 100 * worstVolume,
                 test::spuriousCurrent(sim.maxParticleSpeed(), 2 * R));
-    EXPECT_LT(latePeak, 8 * earlyPeak);
-    EXPECT_LT(worstVolume, 0.05);
+    EXPECT_LT(latePeak, earlyPeak);
+    EXPECT_LT(worstVolume, 0.02);
 }

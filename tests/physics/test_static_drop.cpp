@@ -56,21 +56,20 @@ TEST(StaticDrop, LaplacePressureWithinFivePercentAtEightCellsPerRadius) { check(
 
 TEST(StaticDrop, LaplacePressureWithinTwoPercentAtSixteenCellsPerRadius) { check(16, 0.02); }
 
-// fluid.curvature.averaging_radius = 1 averages the interface curvature over the surface
-// within a voxel (levelset/curvature.h). Reference: the same drop, R/dx = 8, 400
-// substeps, with and without. Expected (measured, docs/surface-tension.md): the spurious
-// currents fall several-fold and the kinetic energy stops growing, at the price of a
-// Laplace jump biased by the seeded particle surface (+5% here). Asserted: U* over
-// substeps 201-400 at least 3× lower, the late kinetic-energy peak below the early one,
-// and the jump within 8%.
-TEST(StaticDrop, SurfaceAveragingQuietsSpuriousCurrents) {
+// The paraboloid fit (fluid.curvature.fit_radius, default 2) against central differences
+// of φf (fit_radius 0; levelset/curvature.h). Reference: the same octant drop, R/dx = 8,
+// 400 substeps, both ways. Expected (measured 2026-12-17, docs/surface-tension.md §6): the
+// differences' κ scatters with the particle surface's bumps and drives spurious currents
+// U* ≈ 0.5–0.9, the fit's ≈ 0.03–0.05, and the kinetic energy decays with the fit.
+// Asserted: U* over substeps 201-400 at least 3× lower with the fit, its late
+// kinetic-energy peak below its early one, its jump within issue 7's 5%.
+TEST(StaticDrop, FittedCurvatureQuietsSpuriousCurrents) {
     const double R = 0.002, dx = R / 8, expected = 2 * test::kWaterSigma / R;
     const std::string yaml = test::octantScene(
         1.5 * R, dx, fmt::format("    - sphere: {{center: [0, 0, 0], radius: {}}}", R));
     struct Run { double uStar = 0, earlyKe = 0, lateKe = 0, jump = 0; };
     auto run = [&](int radius) {
-        Simulation sim(test::sceneFrom(
-            yaml, {fmt::format("fluid.curvature.averaging_radius={}", radius)}));
+        Simulation sim(test::sceneFrom(yaml, {fmt::format("fluid.curvature.fit_radius={}", radius)}));
         Run r;
         int n = 0;
         test::runSubsteps(sim, 400, [&](const SubstepStats& s) {
@@ -86,38 +85,39 @@ TEST(StaticDrop, SurfaceAveragingQuietsSpuriousCurrents) {
         r.jump /= n;
         return r;
     };
-    const Run plain = run(0), averaged = run(1);
-    std::printf("R/dx = 8, substeps 201-400: U* max %.3f plain, %.3f averaged; late/early KE "
-                "peak %.2f plain, %.2f averaged; jump %+.2f%% plain, %+.2f%% averaged\n",
-                plain.uStar, averaged.uStar, plain.lateKe / plain.earlyKe,
-                averaged.lateKe / averaged.earlyKe, 100 * (plain.jump / expected - 1),
-                100 * (averaged.jump / expected - 1));
-    EXPECT_LT(3 * averaged.uStar, plain.uStar);
-    EXPECT_LT(averaged.lateKe, averaged.earlyKe);
-    EXPECT_NEAR(averaged.jump / expected, 1.0, 0.08);
+    const Run differences = run(0), fitted = run(2);
+    std::printf("R/dx = 8, substeps 201-400: U* max %.3f differences, %.3f fitted; late/early KE "
+                "peak %.2f differences, %.2f fitted; jump %+.2f%% differences, %+.2f%% fitted\n",
+                differences.uStar, fitted.uStar, differences.lateKe / differences.earlyKe,
+                fitted.lateKe / fitted.earlyKe, 100 * (differences.jump / expected - 1),
+                100 * (fitted.jump / expected - 1));
+    EXPECT_LT(3 * fitted.uStar, differences.uStar);
+    EXPECT_LT(fitted.lateKe, fitted.earlyKe);
+    EXPECT_NEAR(fitted.jump / expected, 1.0, 0.05);
 }
 
-// The same drop whole, in the middle of the domain (no symmetry planes): R/dx = 8.
-// Measured: the jump over substeps 101-200 reads +7.7% here against +1.3% in the octant
-// (and ~+15% against +0.6% at R/dx = 16 in driver runs, docs/surface-tension.md) — the
-// octant's mirrored walls do not represent a free drop, for reasons not yet found.
-// Asserted at the measured level (within 12%) so a regression fails; issue 7's 5% is
-// met only in the octant.
-TEST(StaticDrop, WholeDropLaplacePressureAtEightCellsPerRadius) {
-    const double R = 0.002, dx = R / 8, expected = 2 * test::kWaterSigma / R;
+// The same drop whole, in the middle of the domain (no symmetry planes), the jump around
+// the fluid cells' centroid (the drop may drift). Tolerances (issue 7): 5% at R/dx = 8 and
+// 2% at 16. Measured 2026-12-17 with the fitted curvature: +3.9% and +1.3% (central
+// differences read +7.7% and +13.9%: the particle surface's bumps biased their κ).
+void checkWholeDrop(double cellsPerRadius, double tolerance) {
+    const double R = 0.002, dx = R / cellsPerRadius, expected = 2 * test::kWaterSigma / R;
     Simulation sim(test::sceneFrom(test::dropScene(
         -1.5 * R, 1.5 * R, dx, fmt::format("    - sphere: {{center: [0, 0, 0], radius: {}}}", R))));
     double jump = 0;
     int n = 0;
     test::runSubsteps(sim, 200, [&](const SubstepStats& s) {
         if (s.step <= 100) return;
-        // Around the fluid cells' centroid: the drop may drift.
         jump += test::meanPressureWithin(sim, 0.5 * R, test::fluidCellCentroid(sim));
         ++n;
     });
     jump /= n;
-    std::printf("whole drop R/dx = 8: jump %.2f Pa vs 2 sigma/R = %.2f Pa (%+.2f%%); U* = %.3g\n",
-                jump, expected, 100 * (jump / expected - 1),
+    std::printf("whole drop R/dx = %g: jump %.2f Pa vs 2 sigma/R = %.2f Pa (%+.2f%%); U* = %.3g\n",
+                cellsPerRadius, jump, expected, 100 * (jump / expected - 1),
                 test::spuriousCurrent(sim.maxParticleSpeed(), 2 * R));
-    EXPECT_NEAR(jump / expected, 1.0, 0.12);
+    EXPECT_NEAR(jump / expected, 1.0, tolerance);
 }
+
+TEST(StaticDrop, WholeDropLaplacePressureWithinFivePercentAtEightCellsPerRadius) { checkWholeDrop(8, 0.05); }
+
+TEST(StaticDrop, WholeDropLaplacePressureWithinTwoPercentAtSixteenCellsPerRadius) { checkWholeDrop(16, 0.02); }

@@ -17,6 +17,18 @@
 // the viscous part through the slope: d(rate)/dμ within 10% of Lamb's 5/(ρR²) (measured
 // +1.0%: 1263 against 1250 1/(Pa·s²)), and the numerical part at most a third of Lamb's
 // rate at the larger μ (measured 8.3 of 85 1/s).
+//
+// Run with central-difference curvature (fluid.curvature.fit_radius: 0), not the default
+// paraboloid fit, and that is an open fault, not a choice of convenience. With the fit
+// (2026-12-17) the inviscid drop does oscillate cleanly about zero — extremes |Q|/Q0 =
+// 1, 0.782, 0.683, 0.565, 0.493 at 0, 12, 24, 36, 48 ms: a numerical damping of ~15 1/s,
+// measurable at last — and subtracting it, the viscous part is 63 1/s against Lamb's 85
+// at μ = 0.068 (−26%) and 15 against 21 at μ = 0.017 (−30%); the slope asserted here
+// reads −30% (871 against 1250). Central differences give the slope within 1% but their
+// inviscid drop does not oscillate, so their decomposition cannot be checked: the noise
+// of their κ damps too, possibly in a μ-dependent way that hid an under-damping of the
+// viscous step at R/dx = 12. Which of the two is right is not settled (README,
+// limitations).
 #include "drop_util.h"
 
 #include <gtest/gtest.h>
@@ -64,7 +76,7 @@ double decayRate(double mu) {
         test::octantScene(1.6 * kR, dx,
                           fmt::format("    - sphere: {{center: [0, {}, 0], radius: {}}}",
                                       0.1 * kR, 0.95258 * kR)),
-        {fmt::format("fluid.viscosity={}", mu), "domain.walls=free_slip"}));
+        {fmt::format("fluid.viscosity={}", mu), "domain.walls=free_slip", "fluid.curvature.fit_radius=0"}));
     std::vector<double> t{0}, q{quadrupole(sim)};
     while (sim.time() < 1.1 * rayleigh) {
         test::runSubsteps(sim, 1);

@@ -468,7 +468,7 @@ Scene Loader::read(const YAML::Node& r) const {
     s.fluid.viscosity = number(r["fluid"]["viscosity"]);
     s.fluid.curvature.smoothingIterations = integer(r["fluid"]["curvature"]["smoothing_iterations"]);
     s.fluid.curvature.limit = number(r["fluid"]["curvature"]["limit"]);
-    s.fluid.curvature.averagingRadius = integer(r["fluid"]["curvature"]["averaging_radius"]);
+    s.fluid.curvature.fitRadius = integer(r["fluid"]["curvature"]["fit_radius"]);
     const YAML::Node ce = r["fluid"]["contact_extrapolation"];
     s.fluid.contactExtrapolation.depthVoxels = number(ce["depth"]);
     s.fluid.contactExtrapolation.smoothingIterations = integer(ce["smoothing_iterations"]);

@@ -21,7 +21,8 @@
 //     viscosity: Pa s = 0              (μ; water 1.0e-3; 0 switches the viscosity stage off)
 //     curvature: {smoothing_iterations: = 0 (mean-filter passes over φf before κ),
 //                 limit: 1/dx = 2      (|κ| ≤ limit/dx, see levelset/curvature.h),
-//                 averaging_radius: cells = 0 (κ averaged over the surface within it)}
+//                 fit_radius: cells = 2 (κ of a paraboloid fitted to the surface within it;
+//                 0 = central differences of φf)}
 //     contact_extrapolation: {depth: cells = 4, smoothing_iterations: = 0,
 //                 smoothing_band: cells = 2}   (stage 4, levelset/contact_angle.h)
 //     bodies:                       # a list; each element has exactly one shape key
@@ -179,7 +180,7 @@ struct Scene {
         struct Curvature {
             int smoothingIterations = 0;    // mean-filter passes over φf before κ
             double limit = 2.0;             // |κ| ≤ limit / dx
-            int averagingRadius = 0;        // voxels, κ averaged over the nearby surface
+            int fitRadius = 2;              // voxels, paraboloid fit of the surface; 0 = differences
         } curvature;
         // DESIGN stage 4 (levelset/contact_angle.h), for colliders with a contact angle.
         struct ContactExtrapolation {

@@ -100,8 +100,9 @@ std::vector<Key> declare() {
           "how the curvature of the fluid SDF is computed (used when surface_tension > 0)"),
         k("fluid.curvature.smoothing_iterations", T::Integer, "", opt, "0", kNonNegative,
           "mean-filter (3x3x3) passes over the fluid SDF before its curvature is taken"),
-        k("fluid.curvature.averaging_radius", T::Integer, "cells", opt, "0", kNonNegative,
-          "curvature averaged over the surface within this many voxels (0 = off)"),
+        k("fluid.curvature.fit_radius", T::Integer, "cells", opt, "2", Range{0, 4},
+          "curvature of a least-squares paraboloid through the surface within this many "
+          "voxels (0 = central differences of the SDF)"),
         k("fluid.curvature.limit", T::Number, "1/cells", opt, "2", kPositive,
           "|curvature| is clamped to limit/dx (2: a sphere one voxel in radius)"),
         k("fluid.contact_extrapolation", T::Map, "", opt, "", kAny,

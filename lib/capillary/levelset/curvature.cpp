@@ -1,5 +1,6 @@
 #include "capillary/levelset/curvature.h"
 
+#include <Eigen/Dense>
 #include <openvdb/tools/Filter.h>
 #include <openvdb/tree/LeafManager.h>
 
@@ -37,53 +38,71 @@ double meanCurvatureSum(const openvdb::FloatGrid::ConstAccessor& acc, const open
     return num / (g2 * std::sqrt(g2)) / dx;
 }
 
-// κ averaged over the nearby surface: at each cell, the mean of the interface values
-// κ_Γ = (1 − θ) κ_n + θ κ_m on every grid edge (n, m = n + e_a) that φ crosses, for the
-// cells n within `radius` voxels (a cube), weighted by a tent in the distance from the
-// crossing point, 1 − |x_Γ − c|/(radius + 1). Interface values, not cell values: the
-// level sets of a particle SDF next to its zero set are not parallel to it (measured on
-// a seeded drop, R = 8 voxels: cells ½–1 voxel outside read κR/2 = 1.33, just inside
-// 0.83), so averaging cell values biased κ by +10%; the crossings are what the pressure
-// uses (pressure_projection.h).
-openvdb::FloatGrid::Ptr averageAlongSurface(const GridGeometry& g, const openvdb::FloatGrid& phi,
-                                            const openvdb::FloatGrid& kappa, int radius) {
-    using namespace openvdb;
-    FloatGrid::Ptr out = kappa.deepCopy();
-    tree::LeafManager<FloatTree> leaves(out->tree());
-    leaves.foreach([&](FloatTree::LeafNodeType& leaf, size_t) {
-        auto k = kappa.getConstAccessor();
-        auto p = phi.getConstAccessor();
-        for (auto it = leaf.beginValueOn(); it; ++it) {
-            const Coord c = it.getCoord();
-            double sum = 0, wsum = 0;
-            for (int i = -radius; i <= radius; ++i)
-                for (int j = -radius; j <= radius; ++j)
-                    for (int l = -radius; l <= radius; ++l) {
-                        const Coord n = c.offsetBy(i, j, l);
-                        float kn = 0;
-                        // Beyond a domain wall φf is a mirror image only ~2 voxels deep.
-                        if (!g.insideDomain(n) || !k.probeValue(n, kn)) continue;
-                        const double pn = p.getValue(n);
-                        for (int a = 0; a < 3; ++a) {
-                            Coord m = n;
-                            m[a] += 1;
-                            float km = 0;
-                            const double pm = p.getValue(m);
-                            if ((pn < 0) == (pm < 0) || !g.insideDomain(m) || !k.probeValue(m, km))
-                                continue;
-                            const double theta = pn / (pn - pm);
-                            Vec3d d(i, j, l);
-                            d[a] += theta;
-                            const double w = 1 - d.length() / (radius + 1);
-                            if (w <= 0) continue;
-                            sum += w * ((1 - theta) * kn + theta * km);
-                            wsum += w;
-                        }
-                    }
-            if (wsum > 0) it.setValue(float(sum / wsum));
-        }
-    });
-    return out;
+// κ at c from a weighted least-squares paraboloid through the interface crossings (see the
+// header): h(u, v) = a + b u + c v + d u² + e uv + f v² in the frame (t1, t2, n) at c, n the
+// normal ∇φ/|∇φ| there; κ is the paraboloid's mean curvature at u = v = 0 (the surface
+// point nearest c), −[(1 + h_v²) h_uu − 2 h_u h_v h_uv + (1 + h_u²) h_vv] / (1 + h_u² + h_v²)^{3/2},
+// positive where the fluid is convex (h falls away from the outward normal). Weights: a
+// squared tent (1 − |x_Γ − c|/(radius + 1))². False (κ left to the differences) with
+// fewer than 10 crossings or a fit too ill-conditioned to trust (a sheet's two sides, a
+// droplet of a few voxels).
+bool fittedCurvature(const GridGeometry& g, const openvdb::FloatGrid::ConstAccessor& p,
+                     const openvdb::Coord& c, int radius, double dx, double* kappa) {
+    using openvdb::Coord;
+    using openvdb::Vec3d;
+    // φ on the cube of cells the fit reads (radius + 1 along each axis for the edges), once.
+    // φf is symmetric about the domain walls (fluid_sdf.h mirrors the particles), but only
+    // ~2 voxels deep: cells beyond a wall are read at their mirror image inside.
+    constexpr int kMaxSide = 2 * 4 + 2;  // fit_radius ≤ 4 (scene_schema.cpp)
+    const int side = 2 * radius + 2, lo = -radius;
+    if (side > kMaxSide) return false;
+    double cube[kMaxSide][kMaxSide][kMaxSide];
+    const Coord& N = g.cells();
+    for (int i = 0; i < side; ++i)
+        for (int j = 0; j < side; ++j)
+            for (int l = 0; l < side; ++l) {
+                Coord q = c.offsetBy(lo + i, lo + j, lo + l);
+                for (int a = 0; a < 3; ++a)
+                    q[a] = q[a] < 0 ? -1 - q[a] : (q[a] >= N[a] ? 2 * N[a] - 1 - q[a] : q[a]);
+                cube[i][j][l] = double(p.getValue(q));
+            }
+    auto at = [&](int i, int j, int l) { return cube[i - lo][j - lo][l - lo]; };
+    Vec3d n(at(1, 0, 0) - at(-1, 0, 0), at(0, 1, 0) - at(0, -1, 0), at(0, 0, 1) - at(0, 0, -1));
+    if (n.length() < 1e-12 * dx) return false;
+    n.normalize();
+    const Vec3d t1 = (std::abs(n[0]) < 0.9 ? Vec3d(1, 0, 0) : Vec3d(0, 1, 0)).cross(n).unitSafe();
+    const Vec3d t2 = n.cross(t1);
+    Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 6, 1> rhs = Eigen::Matrix<double, 6, 1>::Zero();
+    int count = 0;
+    for (int i = -radius; i <= radius; ++i)
+        for (int j = -radius; j <= radius; ++j)
+            for (int l = -radius; l <= radius; ++l) {
+                const double pn = at(i, j, l);
+                for (int a = 0; a < 3; ++a) {
+                    const double pm = at(i + (a == 0), j + (a == 1), l + (a == 2));
+                    if ((pn < 0) == (pm < 0)) continue;
+                    Vec3d d(i, j, l);
+                    d[a] += pn / (pn - pm);
+                    const double tent = 1 - d.length() / (radius + 1);
+                    if (tent <= 0) continue;
+                    const double w = tent * tent;
+                    const double u = d.dot(t1), v = d.dot(t2), h = d.dot(n);
+                    Eigen::Matrix<double, 6, 1> b;
+                    b << 1, u, v, u * u, u * v, v * v;
+                    A.selfadjointView<Eigen::Lower>().rankUpdate(b, w);
+                    rhs += w * h * b;
+                    ++count;
+                }
+            }
+    if (count < 10) return false;
+    const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(A.selfadjointView<Eigen::Lower>());
+    if (ldlt.info() != Eigen::Success || !ldlt.isPositive() || ldlt.rcond() < 1e-8) return false;
+    const Eigen::Matrix<double, 6, 1> x = ldlt.solve(rhs);
+    const double hu = x[1], hv = x[2], huu = 2 * x[3], huv = x[4], hvv = 2 * x[5];
+    *kappa = -((1 + hv * hv) * huu - 2 * hu * hv * huv + (1 + hu * hu) * hvv) /
+             std::pow(1 + hu * hu + hv * hv, 1.5) / dx;
+    return true;
 }
 
 }  // namespace
@@ -117,11 +136,16 @@ openvdb::FloatGrid::Ptr computeCurvature(const GridGeometry& g, const openvdb::F
                 leaf.setValueOff(it.pos(), 0.f);
                 continue;
             }
-            const float k = float(meanCurvatureSum(acc, c, dx));
-            it.setValue(std::clamp(k, -kMax, kMax));
+            // The fit where the pressure reads κ: the cells on either side of a crossing,
+            // all within a voxel of the surface; the differences beyond (kept for the
+            // output's curvature grid and the clamp's reach).
+            const bool read = std::abs(acc.getValue(c)) < float(dx);
+            double k = 0;
+            if (params.fitRadius <= 0 || !read || !fittedCurvature(g, acc, c, params.fitRadius, dx, &k))
+                k = meanCurvatureSum(acc, c, dx);
+            it.setValue(std::clamp(float(k), -kMax, kMax));
         }
     });
-    if (params.averagingRadius > 0) kappa = averageAlongSurface(g, *source, *kappa, params.averagingRadius);
     return kappa;
 }
 

@@ -17,14 +17,25 @@
 // grew 80% in 540 substeps with one pass), so the default is 0; LevelSetFilter::gaussian,
 // which renormalises, was worse (17% error on an exact sphere).
 //
-// Then, with `averagingRadius` r > 0, κ is averaged over the nearby surface: every cell
-// takes the tent-weighted mean of the interface values κ_Γ (the pressure's interpolation,
-// pressure_projection.h) on the grid edges φf crosses within r voxels. On an exact sphere
-// this gives 2/R within 0.34% (R = 8 voxels); on a particle drop it cuts the scatter of κ
-// from ~50% to ~13% (r = 1) and the spurious currents ~4×, but freezes the seeded
-// particle surface, whose mean curvature is off by ~5% (docs/surface-tension.md), so
-// the default is off.
-//
+// Then, with `fitRadius` r > 0 (the default, 2), κ at each cell is that of a paraboloid
+// fitted by weighted least squares to the interface crossings — the points θ along the
+// grid edges where φf changes sign, the pressure's interface points — within r voxels
+// (a cube; squared tent weights), in the frame of the normal at the cell: the mean
+// curvature of the surface at its point nearest the cell, the same for every cell beside
+// it. Why not the differences: the particle surface is bumpy at the particle spacing,
+// and the differences' κ, nonlinear in φ, turns those bumps into a bias — its mean on a
+// resting drop is 15–25% above 2/R (docs/surface-tension.md §4c), and the Laplace jump of
+// a whole drop was +7.7% at R/dx = 8 and +14% at 16. A fit is linear in the crossings'
+// heights, so the bumps average out: +3.4–3.9% at 8 and +1.3% at 16, octant or whole,
+// with the spurious currents 5–10× lower (§6 there). Near a domain wall the crossings are
+// read from φf's mirror image, which is what the walls' symmetry means (fluid_sdf.h).
+// The fit needs ≥ 10 crossings and a well-conditioned system (rcond ≥ 1e-8); where it
+// has not (a thin sheet, a droplet of a few voxels) the differences stand. On an exact
+// sphere of 8 voxels it is within 1% of 2/R (tests/physics/test_curvature.cpp). The
+// tent is squared because a flat one (weights down to ⅓ at r) let a whole drop's
+// surface roughen over 1000 substeps (its liquid volume grew 9%); squared, it stays
+// within 2%. r = 1 finds too few crossings (κ noisier, +2.8% and U* 0.29 at R/dx = 8);
+// r = 3 smooths too much (the same roughening).
 // |κ| is clamped to limit/dx. A voxel grid cannot represent a surface more curved than a
 // sphere about one voxel in radius (κ = 2/dx, the default limit); larger values come from
 // single particles and sheet edges where the SDF is not a distance at all, and left
@@ -41,11 +52,11 @@ namespace capillary {
 struct CurvatureParams {
     int smoothingIterations = 0;
     double limit = 2.0;  // |κ| ≤ limit / dx
-    int averagingRadius = 0;  // voxels; 0 = off
+    int fitRadius = 2;  // voxels; 0 = central differences only
 };
 
 // κ (1/m) on the cells within 2 voxels of the surface (active there, background 0).
-// Steps: smoothing of φf, central differences, clamp, surface averaging.
+// Steps: smoothing of φf, the paraboloid fit (or central differences), clamp.
 openvdb::FloatGrid::Ptr computeCurvature(const GridGeometry& g, const openvdb::FloatGrid& phi,
                                          const CurvatureParams& params);
 

@@ -150,7 +150,7 @@ void Simulation::computeCurvature() {
     CurvatureParams p;
     p.smoothingIterations = scene_.fluid.curvature.smoothingIterations;
     p.limit = scene_.fluid.curvature.limit;
-    p.averagingRadius = scene_.fluid.curvature.averagingRadius;
+    p.fitRadius = scene_.fluid.curvature.fitRadius;
     kappa_ = capillary::computeCurvature(geometry_, *phiWetted_, p);
 }
 
