@@ -5,9 +5,10 @@ Every drop is one octant (tests/physics/drop_util.h): centred on the domain's lo
 corner, domain [0, L]^3, zero gravity; the free-slip walls mirror the fluid SDF, so the
 octant is the whole drop at 1/8 of the cost (stats.csv volume x 8 is the drop's).
 Water, R = 2 mm, sigma = 0.072 N/m, rho = 1000 kg/m^3; dt_cap = sqrt(rho dx^3/(2 pi sigma)),
-a substep is c dt_cap (solver.capillary_cfl = c, default 0.5).
+a substep is c dt_cap (solver.capillary_cfl = c; the study runs at C_STUDY = 0.5, the
+default until 2026-12-17, which is 1 since).
 
-  static   R/dx = 8, 12.8, 16, 24; 200 substeps at the default c (100 dt_cap). Laplace jump =
+  static   R/dx = 8, 12.8, 16, 24; 200 substeps at C_STUDY (100 dt_cap). Laplace jump =
            mean pressure over fluid cells within R/2 of the origin, averaged over the second
            half of the frames, vs 2 sigma/R = 72 Pa; U* = max_speed sqrt(rho D/sigma), D = 2R.
   long     R/dx = 16, 24 (--long-res) for the simulated time of R/dx = 8's 200 substeps
@@ -16,7 +17,7 @@ a substep is c dt_cap (solver.capillary_cfl = c, default 0.5).
            2000 substeps at c = 0.5 (1000 dt_cap = 186 ms; the CFL limit may cut steps).
   smooth   R/dx = 8, fluid.curvature.smoothing_iterations = 1, otherwise the dt c = 0.5 run.
   osc      R/dx = 8, 16, 24: union of spheres radius 0.95258 R at y = +-0.1 R (the mirror
-           makes the second), L = 1.6 R, 1.5 Rayleigh periods at the default c; period from
+           makes the second), L = 1.6 R, 1.5 Rayleigh periods at C_STUDY; period from
            the zero crossings of (polar - equatorial extent) - mean, vs
            T = 2 pi sqrt(rho R^3/(8 sigma)).
 
@@ -46,7 +47,7 @@ DRIVER = ROOT / "build/drivers/capillary-run"
 RHO, SIGMA, R = 1000.0, 0.072, 0.002
 LAPLACE = 2 * SIGMA / R                                        # 72 Pa
 RAYLEIGH = 2 * math.pi * math.sqrt(RHO * R ** 3 / (8 * SIGMA))  # 23.42 ms
-C_DEFAULT = 0.5                                                # solver.capillary_cfl default
+C_STUDY = 0.5   # the c of the resolution runs: the default when the study was designed (1 since 2026-12-17)
 
 
 def dt_cap(dx):
@@ -57,14 +58,15 @@ def u_star(speed):
     return speed * math.sqrt(RHO * 2 * R / SIGMA)
 
 
-def scene_yaml(extent, dx, bodies, frame_steps, frames, c=C_DEFAULT):
+def scene_yaml(extent, dx, bodies, frame_steps, frames, c=C_STUDY):
     """An octant scene whose frames are `frame_steps` substeps of c dt_cap long."""
     frame = frame_steps * c * dt_cap(dx) * (1 - 1e-9)
-    body_lines = "\n".join(f"    - sphere: {{center: {c}, radius: {r!r}}}" for c, r in bodies)
+    body_lines = "\n".join(f"    - sphere: {{center: {x}, radius: {r!r}}}" for x, r in bodies)
     return (f"domain: {{min: [0, 0, 0], max: [{extent!r}, {extent!r}, {extent!r}], dx: {dx!r}}}\n"
             f"time: {{end: {frames * frame!r}, fps: {1 / frame!r}}}\n"
             "gravity: [0, 0, 0]\n"
-            f"fluid:\n  density: {RHO}\n  surface_tension: {SIGMA}\n  bodies:\n{body_lines}\n")
+            f"fluid:\n  density: {RHO}\n  surface_tension: {SIGMA}\n  bodies:\n{body_lines}\n"
+            f"solver: {{capillary_cfl: {c!r}}}\n")
 
 
 def run(work, name, yaml, sets=(), reuse=False, timeout=900):
@@ -150,15 +152,13 @@ def summary(out, status):
     return s, st
 
 
-def static_drop(work, n, duration, reuse, sets=(), name=None, c=C_DEFAULT, nframes=40):
+def static_drop(work, n, duration, reuse, sets=(), name=None, c=C_STUDY, nframes=40):
     """A static drop for `duration` seconds at capillary_cfl c, ~nframes frames of whole
     substeps (the simulated time is rounded to whole frames)."""
     dx = R / n
     steps = round(duration / (c * dt_cap(dx)))
     frame_steps = max(1, round(steps / nframes))
     yaml = scene_yaml(1.5 * R, dx, [([0, 0, 0], R)], frame_steps, round(steps / frame_steps), c)
-    if c != C_DEFAULT:
-        sets = [f"solver.capillary_cfl={c:g}"] + list(sets)
     out, status = run(work, name or f"static-{n:g}", yaml, sets, reuse)
     s, st = summary(out, status)
     s |= {"R_over_dx": n, "dx": dx, "dt_cap": dt_cap(dx), "sets": list(sets), "capillary_cfl": c,
@@ -192,7 +192,7 @@ def static_drop(work, n, duration, reuse, sets=(), name=None, c=C_DEFAULT, nfram
 
 def oscillating_drop(work, n, reuse, periods=1.5):
     dx = R / n
-    step = C_DEFAULT * dt_cap(dx)
+    step = C_STUDY * dt_cap(dx)
     k = max(1, round(5e-4 / step))                        # a frame every ~0.5 ms
     nframes = math.ceil(periods * RAYLEIGH / (k * step))
     yaml = scene_yaml(1.6 * R, dx, [([0, 0.1 * R, 0], 0.95258 * R)], k, nframes)
@@ -315,7 +315,7 @@ def main():
     path = figdir / "surface_tension_study.json"
     res = json.loads(path.read_text()) if path.exists() else {}
     res["constants"] = {"R": R, "rho": RHO, "sigma": SIGMA, "laplace_pa": LAPLACE,
-                        "rayleigh_ms": 1e3 * RAYLEIGH, "capillary_cfl_default": C_DEFAULT}
+                        "rayleigh_ms": 1e3 * RAYLEIGH, "capillary_cfl_default": C_STUDY}
     git = lambda *a: subprocess.run(["git", "-C", str(ROOT), *a], capture_output=True,
                                     text=True).stdout.strip()
     # Uncommitted lib/ or drivers/ files older than the driver may be in it; newer ones are not.
@@ -326,14 +326,14 @@ def main():
                     "driver_sha256": hashlib.sha256(DRIVER.read_bytes()).hexdigest()[:16],
                     "driver_mtime": time.strftime("%Y-%m-%d %H:%M:%S", time.gmtime(DRIVER.stat().st_mtime)),
                     "uncommitted_changes_older_than_driver": older}
-    short = 200 * C_DEFAULT * dt_cap(R / 8)                   # R/dx = 8's 200 substeps
+    short = 200 * C_STUDY * dt_cap(R / 8)                   # R/dx = 8's 200 substeps
     if "static" in parts:
-        res["static"] = [static_drop(args.work, n, 200 * C_DEFAULT * dt_cap(R / n), args.reuse)
+        res["static"] = [static_drop(args.work, n, 200 * C_STUDY * dt_cap(R / n), args.reuse)
                          for n in args.static_res]
     if "long" in parts:
         res["long"] = [static_drop(args.work, n, short, args.reuse, name=f"static-{n:g}-long")
                        for n in args.long_res]
-    long_time = 2000 * C_DEFAULT * dt_cap(R / 8)              # 2000 substeps at c = 0.5
+    long_time = 2000 * C_STUDY * dt_cap(R / 8)              # 2000 substeps at c = 0.5
     if "dt" in parts:
         res["dt"] = [static_drop(args.work, 8, long_time, args.reuse, name=f"dt-c{c:g}", c=c,
                                  nframes=100) for c in args.dt_c]

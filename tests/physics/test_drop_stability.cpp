@@ -11,17 +11,19 @@
 //
 // Issue 7's targets and where this solver is (docs/surface-tension.md):
 //   cube volume within 2%         met for the liquid (Simulation::liquidVolume, the
-//                                 region the particles fill): at most 1.72% off with the
-//                                 fitted curvature (1.5% with central differences);
+//                                 region the particles fill): at most 1.43% off with the
+//                                 fitted curvature at capillary_cfl 1 (1.72% at 0.5; 1.5%
+//                                 with central differences at 0.5);
 //                                 asserted 2%. The level set lies the seeding inset
 //                                 (0.75 voxel) beyond that region, so its volume adds
 //                                 area × inset and falls as the cube's area does
 //                                 (6 → 4.84 V^⅔: −5.5% predicted, −5.5% measured; held
 //                                 under 7%).
 //   static drop kinetic energy    met since the paraboloid-fit curvature (2026-12-17):
-//   never above its early peak    after substep 200 the energy peaks at 1.86e-12 J
-//                                 against 5.2e-11 J before (the 2000 substeps cover
-//                                 0.19 s), volume within 0.47%, U* at the end 0.0018.
+//   never above its early peak    after substep 200 the energy peaks at 1.06e-12 J
+//                                 against 7.0e-11 J before (the 2000 substeps cover
+//                                 0.37 s at c = 1), volume within 0.47%, U* at the end
+//                                 0.0010 (at c = 0.5: 1.86e-12 / 5.2e-11 J, 0.0018).
 //                                 With central differences the late peak was 4× the
 //                                 early one and the volume wandered 3.9%. Asserted: the
 //                                 late peak below the early one, volume within 2%.

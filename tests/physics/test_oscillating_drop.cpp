@@ -7,6 +7,9 @@
 // a 5% deformation, mostly l = 2). The deformation polar − equatorial radius (φf = 0
 // crossings along y and x) crosses its mean every half period; T is twice the mean
 // spacing of its crossings over ~1.4 periods. Tolerance (issue 7): 5% at R/dx = 16.
+// Measured 2026-12-17 (fitted curvature): +4.45% at capillary_cfl 1 (499 substeps), +3.45%
+// at 0.5. The viscous-drop experiment's inviscid runs, timed by the quadrupole's zero
+// crossings over 2 periods, read +3.2% at R/dx 12 and +3.0% at 16 at c = 1.
 #include "drop_util.h"
 
 #include <gtest/gtest.h>

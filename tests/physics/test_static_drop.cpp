@@ -98,8 +98,9 @@ TEST(StaticDrop, FittedCurvatureQuietsSpuriousCurrents) {
 
 // The same drop whole, in the middle of the domain (no symmetry planes), the jump around
 // the fluid cells' centroid (the drop may drift). Tolerances (issue 7): 5% at R/dx = 8 and
-// 2% at 16. Measured 2026-12-17 with the fitted curvature: +3.9% and +1.3% (central
-// differences read +7.7% and +13.9%: the particle surface's bumps biased their κ).
+// 2% at 16. Measured 2026-12-17 with the fitted curvature at capillary_cfl 1: +3.5% and
+// +1.2% (central differences read +7.7% and +13.9%: the particle surface's bumps biased
+// their κ).
 void checkWholeDrop(double cellsPerRadius, double tolerance) {
     const double R = 0.002, dx = R / cellsPerRadius, expected = 2 * test::kWaterSigma / R;
     Simulation sim(test::sceneFrom(test::dropScene(

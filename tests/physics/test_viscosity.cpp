@@ -21,7 +21,21 @@
 // ball without viscosity (what APIC alone keeps). A viscous step that damped rotation
 // (a drag, or a Laplacian form without the free-surface traction) would spin the ball
 // down on the viscous time ρR²/μ ≈ 36 ms, i.e. by tens of per cent here.
+//
+// Dissipation of a uniform strain: in a free sphere the potential flow u = A(−x, 2y, −z)
+// (the l = 2 drop's flow) has ε = A diag(−1, 2, −1) and loses kinetic energy at
+// 2μ∫ε:ε dV = 12 μ A² V, its kinetic energy being ½ρ∫|u|² dV = 0.6 ρ A² R² V: the energy
+// falls at 20μ/(ρR²), whatever the free surface does (to first order in dt). One viscous
+// solve of the field imposed on a drop of R/dx = 8, 12, 16 (water-like, μ = 0.068 Pa·s,
+// dt = 10 µs, ν dt/dx² ≈ 0.01–0.03) must lose its face-weighted kinetic energy
+// Σ ½ρ V_f u² at that rate within 5% (measured −1.0%, −1.9%, −2.1%), and so must the
+// velocity after the pressure projection that follows it (+0.3%, −0.8%, −1.5%); 2 s. ∇²u = 0 for this field, so a
+// Laplacian viscosity without the free-surface traction would not damp it at all.
 #include "physics_util.h"
+
+#include "capillary/solvers/control_volume_fractions.h"
+#include "capillary/solvers/pressure_projection.h"
+#include "capillary/solvers/viscosity_solve.h"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -96,7 +110,67 @@ Spin spinZ(const Particles& p) {
     return {L / double(p.size()), L / I};
 }
 
+// Σ ½ ρ V_f u² over the faces of u (J).
+double faceKineticEnergy(const Simulation& sim, const MacVelocity& u, const ControlVolumeFractions& V) {
+    double ke = 0;
+    for (int a = 0; a < 3; ++a) {
+        auto vf = V.face[a]->getConstAccessor();
+        for (auto it = u.comp[a]->cbeginValueOn(); it; ++it)
+            ke += 0.5 * sim.scene().fluid.density * vf.getValue(it.getCoord()) * double(*it) * double(*it);
+    }
+    const double dx = sim.geometry().dx();
+    return ke * dx * dx * dx;
+}
+
+// The energy decay rate of the imposed strain over one viscous solve, and after the
+// projection too, as a fraction of 20μ/(ρR²).
+std::pair<double, double> strainDissipation(int cellsPerRadius) {
+    const double R = 0.002, mu = 0.068, dt = 1e-5, A = 1.0, dx = R / cellsPerRadius;
+    Simulation sim(test::sceneFrom(fmt::format(R"(
+domain: {{min: [-{L}, -{L}, -{L}], max: [{L}, {L}, {L}], dx: {dx}}}
+gravity: [0, 0, 0]
+fluid:
+  viscosity: {mu}
+  bodies:
+    - sphere: {{center: [0, 0, 0], radius: {R}}}
+)", fmt::arg("L", 1.5 * R), fmt::arg("dx", dx), fmt::arg("mu", mu), fmt::arg("R", R))));
+    sim.substep({/*dt=*/dt, StepLimit::Cfl});  // builds φf, the band and the solids
+    const GridGeometry& g = sim.geometry();
+    MacVelocity u = sim.velocity().deepCopy();
+    for (int a = 0; a < 3; ++a)
+        for (auto it = u.comp[a]->beginValueOn(); it; ++it) {
+            openvdb::Vec3d x = g.cellCenter(it.getCoord());
+            x[a] -= 0.5 * dx;  // the face of component a
+            it.setValue(float(A * (a == 1 ? 2 : -1) * x[a]));
+        }
+    ViscosityInputs in = sim.viscosityInputs(dt);
+    in.solve.rtol = 1e-10;
+    const ControlVolumeFractions V = ControlVolumeFractions::compute(g, *in.phi, *in.solids, *in.band);
+    const double ke0 = faceKineticEnergy(sim, u, V);
+    MacVelocity viscous = u.deepCopy();
+    solveViscosity(in, viscous);
+    MacVelocity projected = viscous.deepCopy();
+    PressureInputs p = sim.pressureInputs(dt);
+    p.solve.rtol = 1e-10;
+    projectPressure(p, projected);
+    const double lamb = 20 * mu / (sim.scene().fluid.density * R * R);
+    const double viscousRate = (ke0 - faceKineticEnergy(sim, viscous, V)) / (ke0 * dt) / lamb;
+    const double projectedRate = (ke0 - faceKineticEnergy(sim, projected, V)) / (ke0 * dt) / lamb;
+    std::printf("uniform strain in a sphere, R/dx = %d: kinetic energy decay rate %+.2f%% of "
+                "20 mu/(rho R^2) after the viscous solve, %+.2f%% after the projection\n",
+                cellsPerRadius, 100 * (viscousRate - 1), 100 * (projectedRate - 1));
+    return {viscousRate, projectedRate};
+}
+
 }  // namespace
+
+TEST(Viscosity, UniformStrainDissipatesTwoMuEpsilonSquared) {
+    for (int n : {8, 12, 16}) {
+        const auto [viscous, projected] = strainDissipation(n);
+        EXPECT_NEAR(viscous, 1.0, 0.05) << "R/dx = " << n;
+        EXPECT_NEAR(projected, 1.0, 0.05) << "R/dx = " << n;
+    }
+}
 
 TEST(Viscosity, PlanePoiseuilleProfile) {
     EXPECT_LT(poiseuilleError(8), 0.03);

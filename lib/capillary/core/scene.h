@@ -59,8 +59,8 @@
 //     transfer: apic | flip = apic
 //     flip_ratio: [0,1] = 0.95        (FLIP/PIC blend; only with transfer: flip)
 //     cfl: (0, 10] = 1.0              (voxels a particle may move per substep)
-//     capillary_cfl: (0, 10] = 0.5    (c in dt ≤ c √(ρ dx³/(2πσ)), with surface tension;
-//                                      sim/time_step.h says why not 1)
+//     capillary_cfl: (0, 10] = 1.0    (c in dt ≤ c √(ρ dx³/(2πσ)), with surface tension;
+//                                      sim/time_step.h has the measurements)
 //     max_substeps: per frame = 1000
 //     particles_per_cell: = 8         (seeding density)
 //     min_particles_per_cell / max_particles_per_cell: = 0 / 16 (reseeding range; adding
@@ -196,7 +196,7 @@ struct Scene {
         Transfer transfer = Transfer::Apic;
         double flipRatio = 0.95;
         double cfl = 1.0;
-        double capillaryCfl = 0.5;          // c in dt ≤ c √(ρ dx³ / (2πσ))
+        double capillaryCfl = 1.0;          // c in dt ≤ c √(ρ dx³ / (2πσ))
         int maxSubsteps = 1000;
         int particlesPerCell = 8;
         int minParticlesPerCell = 0;

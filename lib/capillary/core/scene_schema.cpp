@@ -236,9 +236,9 @@ std::vector<Key> declare() {
           "FLIP/PIC blend, 1 = pure FLIP (only with transfer: flip)"),
         k("solver.cfl", T::Number, "cells", opt, "1.0", Range{0, 10, /*loOpen=*/true},
           "voxels a particle may move per substep"),
-        k("solver.capillary_cfl", T::Number, "", opt, "0.5", Range{0, 10, /*loOpen=*/true},
+        k("solver.capillary_cfl", T::Number, "", opt, "1.0", Range{0, 10, /*loOpen=*/true},
           "c in the capillary time-step limit dt <= c sqrt(rho dx^3 / (2 pi sigma)); "
-          "above 1/sqrt(2) a free drop gains energy (docs/surface-tension.md)"),
+          "stable to 4 with the fitted curvature (docs/surface-tension.md)"),
         k("solver.max_substeps", T::Integer, "1/frame", opt, "1000", kAtLeastOne,
           "most substeps per frame: dt never drops below frame/max_substeps (stats mark such steps dt_limit=max_substeps)"),
         k("solver.particles_per_cell", T::Integer, "", opt, "8", kAtLeastOne,

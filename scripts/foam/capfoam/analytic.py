@@ -11,8 +11,10 @@ Spherical cap of volume V and contact angle theta (gravity off):
 Laplace pressure of a sphere:  dp = 2 sigma / R.
 Rayleigh–Lamb drop oscillation (mode l, inner rho_i, outer rho_o, inviscid):
     omega^2 = l (l-1)(l+1)(l+2) sigma / (R^3 ((l+1) rho_i + l rho_o)),  T = 2 pi / omega;
-    viscous decay time (Lamb) tau = R^2 / ((l-1)(2l+1) nu).
+    viscous decay time (Lamb) tau = R^2 / ((l-1)(2l+1) nu), the small-Ohnesorge limit of
+    the exact normal mode (viscous_drop_mode; tests/physics/viscous_drop_modes.h derives it).
 """
+import cmath
 import math
 
 
@@ -56,6 +58,41 @@ def rayleigh_period(sigma, R, rho_in, rho_out=0.0, mode=2):
 
 def lamb_decay_time(R, nu, mode=2):
     return R * R / ((mode - 1) * (2 * mode + 1) * nu)
+
+
+def viscous_drop_mode(R, rho, mu, sigma, mode=2):
+    """(decay rate 1/s, angular frequency rad/s) of a free viscous drop's mode l: the root s
+    of the characteristic equation of the linear problem (Chandrasekhar 1959), found by the
+    secant method from Lamb's approximation. The same equation and closed forms as
+    tests/physics/viscous_drop_modes.h, which states the derivation."""
+    l, L = mode, mode * (mode + 1)
+
+    def bessel(z):  # j_l, j_l', j_l'' by upward recurrence
+        jm, j = cmath.sin(z) / z, cmath.sin(z) / z ** 2 - cmath.cos(z) / z
+        for n in range(1, l):
+            jm, j = j, (2 * n + 1) / z * j - jm
+        dj = jm - (l + 1) / z * j
+        return j, dj, -2 / z * dj - (1 - L / z ** 2) * j
+
+    def det(s):
+        z = cmath.sqrt(-s * rho / mu) * R
+        f, df, ddf = bessel(z)
+        a00, a01, a02 = l * R ** (l - 1), L * f / R, -s
+        a10 = rho * s * R ** l + 2 * mu * l * (l - 1) * R ** (l - 2)
+        a11, a12 = 2 * mu * L * (z * df - f) / R ** 2, sigma * (l - 1) * (l + 2) / R ** 2
+        a20, a21 = (2 * l - 2) * R ** (l - 2), (z * z * ddf + (L - 2) * f) / R ** 2
+        return -a00 * a12 * a21 + a01 * a12 * a20 + a02 * (a10 * a21 - a11 * a20)
+
+    w0 = math.sqrt(l * (l - 1) * (l + 2) * sigma / (rho * R ** 3))
+    lamb = (l - 1) * (2 * l + 1) * mu / (rho * R * R)
+    s0, s1 = complex(-lamb, w0), complex(-0.9 * lamb, 0.99 * w0)
+    f0, f1 = det(s0), det(s1)
+    for _ in range(100):
+        if abs(s1 - s0) <= 1e-12 * abs(s1):
+            break
+        s0, s1, f0 = s1, s1 - f1 * (s1 - s0) / (f1 - f0), f1
+        f1 = det(s1)
+    return -s1.real, s1.imag
 
 
 def expected(case):
