@@ -17,8 +17,9 @@ namespace {
 
 constexpr double kR0 = 1e-3;  // m, the hemisphere's radius
 
-// The quarter drop at R0/dx = cellsPerRadius, the plate y ≤ 0 a box collider.
-std::string sessileScene(double theta, double cellsPerRadius) {
+// The quarter drop at R0/dx = cellsPerRadius, the plate y ≤ 0 a box collider; viscosity
+// μ (Pa·s, 0 = inviscid).
+std::string sessileScene(double theta, double cellsPerRadius, double viscosity = 0) {
     const double dx = kR0 / cellsPerRadius;
     return fmt::format(R"(
 domain: {{min: [0, {0}, 0], max: [0.0026, 0.0019, 0.0026], dx: {1}, walls: free_slip}}
@@ -26,12 +27,13 @@ time: {{end: 1.0, fps: 1000}}
 gravity: [0, 0, 0]
 fluid:
   surface_tension: 0.072
+  viscosity: {4}
   bodies:
     - sphere: {{center: [0, 0, 0], radius: {2}}}
 colliders:
   - box: {{min: [-0.003, -0.001, -0.003], max: [0.003, 0.0, 0.003], contact_angle: {3}}}
 )",
-                       -3 * dx, dx, kR0, theta);
+                       -3 * dx, dx, kR0, theta, viscosity);
 }
 
 struct CapHistory {
@@ -42,10 +44,20 @@ struct CapHistory {
 };
 
 // Runs to `end` and averages the fitted cap (tests/physics/spherical_cap.h, the points
-// more than 2 voxels above the plate) over the last `window` seconds: inviscid, with a
-// free contact line, the drop rocks about its equilibrium for many periods (≈ 10 ms).
-CapHistory relax(double theta, double cellsPerRadius, double end, double window) {
-    Simulation sim(test::sceneFrom(sessileScene(theta, cellsPerRadius)));
+// more than 2 voxels above the plate) over the last `window` seconds.
+//
+// Inviscid, with a free contact line, the drop rocks about its equilibrium for many
+// periods (≈ 10 ms), and for a drop released far from it the rocking is large: a
+// hemisphere on a 45° wall at R0/dx = 8 swings between 15° and 90° (apex 0.30–1.04 mm)
+// through the whole run. The time mean of the fitted angle is then near θ, but the mean
+// fitted base is not the equilibrium's (base is convex in the shape: +16% at 45°, where
+// the mean wall contact radius was the cap's 1.449 mm to 0.1%). A viscosity damps the
+// rocking and leaves the equilibrium alone (a static shape does not depend on μ; the
+// contact line still moves, by the slip of the face half a voxel above the no-slip
+// wall): μ = 0.02 Pa·s (Oh = 0.075) settles that drop within 10 ms.
+CapHistory relax(double theta, double cellsPerRadius, double end, double window,
+                 double viscosity = 0) {
+    Simulation sim(test::sceneFrom(sessileScene(theta, cellsPerRadius, viscosity)));
     const double dx = sim.geometry().dx();
     const double v0 = sim.fluidVolume();
     const double n0 = double(sim.particles().size());
@@ -62,10 +74,10 @@ CapHistory relax(double theta, double cellsPerRadius, double end, double window)
     });
     h.meanAngle /= h.samples;
     h.meanBase /= h.samples;
-    std::printf("sessile drop theta %.0f deg, R0/dx %.0f: time-mean apparent angle %.2f deg, "
+    std::printf("sessile drop theta %.0f deg, R0/dx %.0f, mu %g Pa s: time-mean apparent angle %.2f deg, "
                 "base radius %.3f mm (cap of the same volume %.3f mm), level-set volume drift %.2f%%, "
                 "particles lost %.2f%%\n",
-                theta, cellsPerRadius, h.meanAngle * 180 / M_PI, h.meanBase * 1e3,
+                theta, cellsPerRadius, viscosity, h.meanAngle * 180 / M_PI, h.meanBase * 1e3,
                 test::capBaseRadius(2.0 / 3 * M_PI * kR0 * kR0 * kR0, theta * M_PI / 180) * 1e3,
                 100 * h.volumeDrift, 100 * h.particleLoss);
     return h;
@@ -76,8 +88,9 @@ const double kHemisphereVolume = 2.0 / 3 * M_PI * kR0 * kR0 * kR0;
 
 TEST(SessileDrop, NinetyDegreesKeepsTheHemisphere) {
     // The hemisphere is already the θ = 90° cap: it must stay (angle within 3°, base
-    // radius within 5% of R0). Measured at R0/dx = 8: 89.77°, 0.992 mm, level-set drift
-    // 1.91% (2026-12-17).
+    // radius within 5% of R0). Measured at R0/dx = 8 (2026-12-17, fitted curvature,
+    // capillary_cfl 1): 87.27°, 1.010 mm, level-set drift 0.41% (central differences at
+    // c = 0.5: 89.77°, 0.992 mm).
     const CapHistory h = relax(90, 8, 0.03, 0.02);
     EXPECT_NEAR(h.meanAngle / kDeg, 90.0, 3.0);
     EXPECT_NEAR(h.meanBase, kR0, 0.05 * kR0);
@@ -87,14 +100,15 @@ TEST(SessileDrop, NinetyDegreesKeepsTheHemisphere) {
 
 TEST(SessileDrop, SixtyDegreesSpreadsToItsCap) {
     // θ = 60°: the cap of the hemisphere's volume has base radius 1.276 mm. Measured at
-    // R0/dx = 8: 59.49°, base 1.294 mm (+1.4%) (2026-12-17). The issue asks ±3° and 5% at
+    // R0/dx = 8 (2026-12-17, fitted curvature, c = 1): 60.67°, base 1.299 mm (+1.8%),
+    // inviscid (damped, μ = 0.02: 59.08°, +0.5%; docs/validation.md). The issue asks ±3° and 5% at
     // 16 voxels per radius; this holds them at 8.
     const CapHistory h = relax(60, 8, 0.03, 0.02);
     const double cap = test::capBaseRadius(kHemisphereVolume, 60 * kDeg);
     EXPECT_NEAR(h.meanAngle / kDeg, 60.0, 3.0);
     EXPECT_NEAR(h.meanBase, cap, 0.05 * cap);
     // The mass (particles) is kept; the level set's volume reading grows as the drop
-    // flattens onto the wall (+8.5% measured: the ghost surface meets the wall with no
+    // flattens onto the wall (+10.7% measured: the ghost surface meets the wall with no
     // inset, and the base grows) — a reading, bounded here so that it cannot grow.
     EXPECT_LT(h.particleLoss, 0.01);
     EXPECT_LT(h.volumeDrift, 0.15);
@@ -103,7 +117,8 @@ TEST(SessileDrop, SixtyDegreesSpreadsToItsCap) {
 TEST(SessileDrop, HundredTwentyDegreesContractsToItsCap) {
     // Past 90° (the plane continued beneath the liquid, levelset/contact_angle.h): the
     // cap of the hemisphere's volume at 120° has base radius 0.727 mm. Measured at
-    // R0/dx = 8: 118.46°, base 0.730 mm (+0.4%), level-set drift 3.93% (2026-12-17).
+    // R0/dx = 8 (2026-12-17, fitted curvature, c = 1): 116.87°, base 0.742 mm (+2.1%),
+    // level-set drift 3.08%.
     const CapHistory h = relax(120, 8, 0.03, 0.02);
     const double cap = test::capBaseRadius(kHemisphereVolume, 120 * kDeg);
     EXPECT_NEAR(h.meanAngle / kDeg, 120.0, 5.0);
@@ -165,15 +180,32 @@ TEST(SessileDrop, DISABLED_FullWettingFilmKeepsItsMassAtTheDefaultParticleCap) {
     runStable(0, 16, 0.03, 3.0);
 }
 
+// Low angles, where the inviscid drop rocks hardest, with the rocking damped (relax()
+// above): θ = 45° at R0/dx = 8, μ = 0.02 Pa·s, 30 ms, the mean over the last 10 ms.
+// Reference: the cap of the hemisphere's volume, 45°, base 1.449 mm. Measured 2026-12-17:
+// 44.1–44.3° over 12–40 ms, base 1.481 mm (+2.2%), apex 0.599 mm (cap 0.600). The
+// issue's ±3° and 5% (asked at 16 voxels per radius) are asserted at 8.
+TEST(SessileDrop, FortyFiveDegreesSettlesToItsCapWhenItsRockingIsDamped) {
+    const CapHistory h = relax(45, 8, 0.03, 0.01, 0.02);
+    const double cap = test::capBaseRadius(kHemisphereVolume, 45 * kDeg);
+    EXPECT_NEAR(h.meanAngle / kDeg, 45.0, 3.0);
+    EXPECT_NEAR(h.meanBase, cap, 0.05 * cap);
+    EXPECT_LT(h.particleLoss, 0.01);
+    EXPECT_LT(h.volumeDrift, 0.15);
+}
+
 // The speed/accuracy table of docs/validation.md (not part of the suite: a minute or
 // more per run). CAPILLARY_SESSILE_TABLE=1 runs θ ∈ CAPILLARY_SESSILE_ANGLES (default
-// 30,45,60,90) at R0/dx ∈ CAPILLARY_SESSILE_CELLS (default 8,12).
+// 30,45,60,90) at R0/dx ∈ CAPILLARY_SESSILE_CELLS (default 8,16) with viscosity
+// CAPILLARY_SESSILE_VISCOSITY (Pa·s, default 0.02: the rocking damped, relax() says why),
+// 30 ms each, the cap averaged over the last 10 ms.
 TEST(SessileDrop, ConvergenceTable) {
     if (!std::getenv("CAPILLARY_SESSILE_TABLE")) GTEST_SKIP() << "set CAPILLARY_SESSILE_TABLE=1";
-    for (double cells : test::listFromEnv("CAPILLARY_SESSILE_CELLS", {8, 12}))
+    const double mu = test::numberFromEnv("CAPILLARY_SESSILE_VISCOSITY", 0.02);
+    for (double cells : test::listFromEnv("CAPILLARY_SESSILE_CELLS", {8, 16}))
         for (double theta : test::listFromEnv("CAPILLARY_SESSILE_ANGLES", {30, 45, 60, 90})) {
             const auto t0 = std::chrono::steady_clock::now();
-            relax(theta, cells, 0.03, 0.02);
+            relax(theta, cells, 0.03, 0.01, mu);
             std::printf("  wall time %.0f s\n",
                         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
         }
