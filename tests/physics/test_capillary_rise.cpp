@@ -90,8 +90,11 @@ colliders:
 // inviscid, the column sloshed with the reservoir and had not settled in 40 ms (+44.8%
 // as a 20–40 ms mean). Measured (2026-12-13), 10 cells across, 100 ms: the rise peaks at
 // 1.28 mm (25 ms), then swings with the reservoir between 0.89 and 1.14 mm over 50–100 ms;
-// its mean there is 1.015 mm, −2.2% of Jurin (the issue's 5%), but it has not settled
-// (a longer run is needed to call it an equilibrium). 5 cells across: docs/validation.md.
+// its mean there is 1.015 mm, −2.2% of Jurin (the issue's 5%), but it has not settled.
+// Re-measured 2026-12-17 at the defaults of then (paraboloid-fit curvature, capillary_cfl
+// 1), 200 ms (CAPILLARY_RISE_END=0.2): settled from 55 ms on at 1.17–1.21 mm, the
+// 100–200 ms mean 1.192 mm, +14.8% — this test fails; 5 cells across: +32%
+// (docs/validation.md). An open fault of issue 6, not a tolerance to widen.
 // CAPILLARY_RISE_STUDY=1 runs it; CAPILLARY_RISE_CELLS (10), CAPILLARY_RISE_VISCOSITY
 // (Pa s, 0.02) and CAPILLARY_RISE_END (s, 0.1; the mean is over its second half) vary it.
 TEST(CapillaryRise, JurinHeightBetweenPlates) {
