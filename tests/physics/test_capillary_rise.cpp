@@ -95,11 +95,12 @@ colliders:
 // 1), 200 ms (CAPILLARY_RISE_END=0.2): settled from 55 ms on at 1.17–1.21 mm, the
 // 100–200 ms mean 1.192 mm, +14.8% — this test fails; 5 cells across: +32%
 // (docs/validation.md). An open fault of issue 6, not a tolerance to widen.
-// CAPILLARY_RISE_STUDY=1 runs it; CAPILLARY_RISE_CELLS (10), CAPILLARY_RISE_VISCOSITY
-// (Pa s, 0.02) and CAPILLARY_RISE_END (s, 0.1; the mean is over its second half) vary it.
+// CAPILLARY_RISE_STUDY=1 runs it; CAPILLARY_RISE_THETA (degrees, 45), CAPILLARY_RISE_CELLS
+// (10), CAPILLARY_RISE_VISCOSITY (Pa s, 0.02) and CAPILLARY_RISE_END (s, 0.1; the mean is
+// over its second half) vary it.
 TEST(CapillaryRise, JurinHeightBetweenPlates) {
     if (!std::getenv("CAPILLARY_RISE_STUDY")) GTEST_SKIP() << "set CAPILLARY_RISE_STUDY=1";
-    const double theta = 45, gap = 0.001;
+    const double theta = test::numberFromEnv("CAPILLARY_RISE_THETA", 45), gap = 0.001;
     const double jurin = 2 * kSigma * std::cos(theta * M_PI / 180) / (kRho * kG * gap);
     const double cells = test::numberFromEnv("CAPILLARY_RISE_CELLS", 10);
     const double mu = test::numberFromEnv("CAPILLARY_RISE_VISCOSITY", 0.02);
