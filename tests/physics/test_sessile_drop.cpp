@@ -101,8 +101,8 @@ TEST(SessileDrop, NinetyDegreesKeepsTheHemisphere) {
 TEST(SessileDrop, SixtyDegreesSpreadsToItsCap) {
     // θ = 60°: the cap of the hemisphere's volume has base radius 1.276 mm. Measured at
     // R0/dx = 8 (2026-12-17, fitted curvature, c = 1): 60.67°, base 1.299 mm (+1.8%),
-    // inviscid (damped, μ = 0.02: 59.08°, +0.5%; docs/validation.md). The issue asks ±3° and 5% at
-    // 16 voxels per radius; this holds them at 8.
+    // inviscid (damped, μ = 0.02: 59.08°, +0.5%; docs/validation.md). The issue asks ±3°
+    // and 5% at 16 voxels per radius; this holds them at 8.
     const CapHistory h = relax(60, 8, 0.03, 0.02);
     const double cap = test::capBaseRadius(kHemisphereVolume, 60 * kDeg);
     EXPECT_NEAR(h.meanAngle / kDeg, 60.0, 3.0);

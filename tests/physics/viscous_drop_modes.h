@@ -34,12 +34,11 @@ struct DropMode {
 namespace detail {
 using cd = std::complex<double>;
 
-// j_l(z), j_l'(z), j_l''(z) for complex z by upward recurrence (fine for the |z| ~ 1–30
-// of these modes and l ≤ 6).
+// j_l(z), j_l'(z), j_l''(z) for complex z and l ≥ 1 by upward recurrence (fine for the
+// |z| ~ 1–30 of these modes and l ≤ 6).
 inline void sphericalBessel(int l, cd z, cd& f, cd& df, cd& ddf) {
     cd jm = std::sin(z) / z;                          // j_0
     cd j = std::sin(z) / (z * z) - std::cos(z) / z;   // j_1
-    if (l == 0) j = jm, jm = std::cos(z) / z;          // j_{-1} = cos z / z
     for (int n = 1; n < l; ++n) {
         const cd next = double(2 * n + 1) / z * j - jm;
         jm = j;
@@ -60,8 +59,8 @@ inline cd characteristicDeterminant(cd s, int l, double R, double rho, double mu
     const cd a11 = 2 * mu * L * (z * df - f) / (R * R), a12 = sigma * (l - 1) * (l + 2) / (R * R);
     const cd a20 = (2.0 * l - 2) * std::pow(R, l - 2);
     const cd a21 = (z * z * ddf + (L - 2) * f) / (R * R);
-    // a22 = 0
-    return a00 * (a11 * 0.0 - a12 * a21) - a01 * (a10 * 0.0 - a12 * a20) + a02 * (a10 * a21 - a11 * a20);
+    // the 3×3 determinant, expanded along the first row with a22 = 0
+    return -a00 * a12 * a21 + a01 * a12 * a20 + a02 * (a10 * a21 - a11 * a20);
 }
 }  // namespace detail
 
