@@ -1,24 +1,23 @@
 # capillary-rise — water rising between two vertical plates 1 mm apart, theta = 45 deg.
-# NEEDS the surface-tension and contact-angle features (fluid.surface_tension,
-# colliders[].<shape>.contact_angle); until they land capillary-run rejects this file
-# with an "unknown key" error and scripts/foam/run_capillary.py reports that.
 # Physics as the OpenFOAM side (openfoam/): sigma = 0.0707 N/m, g = 10 m/s^2,
-# Jurin's height 2 sigma cos(theta) / (rho g w) = 10 mm above the reservoir's surface
-# (y = 3 mm here).  The OpenFOAM side also has mu_water = 1e-3 Pa s (no key here yet).
-# The slot is 1 mm deep in z, closed by two neutral (90 deg) walls so that it is
-# close to the 2-D slot of the OpenFOAM mesh.
-domain: {min: [-0.004, 0.0, -0.0006], max: [0.005, 0.016, 0.0006], dx: 1.0e-4}
+# mu = 1e-3 Pa s, Jurin's height 2 sigma cos(theta) / (rho g w) = 10 mm above the
+# reservoir's surface (y = 3 mm here).
+# The slot is 1 mm deep in z between the domain walls, free-slip symmetry planes (the
+# fluid SDF is mirrored across them: a neutral wall), the 2-D slot of the OpenFOAM mesh.
+# The plates are 1 mm (10 voxels) thick: the contact-angle continuation reaches 4 voxels
+# into a solid from each face, and a plate thinner than twice that is continued from its
+# outer face too (README, limitations).
+domain: {min: [-0.004, 0.0, -0.0005], max: [0.005, 0.016, 0.0005], dx: 1.0e-4, walls: free_slip}
 time: {end: 1.0, fps: 100}
 gravity: [0, -10, 0]
 fluid:
   density: 1000
   surface_tension: 0.0707106
+  viscosity: 1.0e-3
   bodies:
     - box: {min: [-0.004, 0.0, -0.0005], max: [0.005, 0.003, 0.0005]}   # the reservoir
     - box: {min: [0.0, 0.003, -0.0005], max: [0.001, 0.008, 0.0005]}    # column up to 8 mm
 colliders:
-  - box: {min: [-0.0003, 0.001, -0.0006], max: [0.0, 0.016, 0.0006], contact_angle: 45}  # plate x = 0
-  - box: {min: [0.001, 0.001, -0.0006], max: [0.0013, 0.016, 0.0006], contact_angle: 45} # plate x = 1 mm
-  - box: {min: [-0.004, 0.0, -0.0006], max: [0.005, 0.016, -0.0005], contact_angle: 90}  # back wall
-  - box: {min: [-0.004, 0.0, 0.0005], max: [0.005, 0.016, 0.0006], contact_angle: 90}    # front wall
+  - box: {min: [-0.001, 0.001, -0.001], max: [0.0, 0.017, 0.001], contact_angle: 45}   # plate x = 0
+  - box: {min: [0.001, 0.001, -0.001], max: [0.002, 0.017, 0.001], contact_angle: 45}  # plate x = 1 mm
 output: {every: 1}

@@ -48,7 +48,7 @@ double meanSurfaceHeight(const Simulation& sim, double x0, double x1) {
 Rise riseBetweenPlates(double theta, double gap, double cellsAcrossGap, double viscosity, double end,
                        double window) {
     const double dx = gap / cellsAcrossGap;
-    const double half = 0.5 * gap, plate = 3 * dx, width = 0.006;
+    const double half = 0.5 * gap, plate = test::numberFromEnv("CAPILLARY_RISE_PLATE", 10) * dx, width = 0.006;
     const std::string yaml = fmt::format(R"(
 domain: {{min: [0, 0, 0], max: [{0}, 0.0035, {1}], dx: {2}, walls: free_slip}}
 time: {{end: 1.0, fps: 1000}}
@@ -85,19 +85,21 @@ colliders:
     return r;
 }
 
-// A study, not part of the suite (10–25 minutes of wall time). Jurin's height does not
+// A study, not part of the suite (2–30 minutes of wall time). Jurin's height does not
 // depend on the viscosity, so the liquid is 20× water's (0.02 Pa s) to damp the slosh:
 // inviscid, the column sloshed with the reservoir and had not settled in 40 ms (+44.8%
-// as a 20–40 ms mean). Measured (2026-12-13), 10 cells across, 100 ms: the rise peaks at
-// 1.28 mm (25 ms), then swings with the reservoir between 0.89 and 1.14 mm over 50–100 ms;
-// its mean there is 1.015 mm, −2.2% of Jurin (the issue's 5%), but it has not settled.
-// Re-measured 2026-12-17 at the defaults of then (paraboloid-fit curvature, capillary_cfl
-// 1), 200 ms (CAPILLARY_RISE_END=0.2): settled from 55 ms on at 1.17–1.21 mm, the
-// 100–200 ms mean 1.192 mm, +14.8% — this test fails; 5 cells across: +32%
-// (docs/validation.md). An open fault of issue 6, not a tolerance to widen.
+// as a 20–40 ms mean). The plates are 10 voxels thick: thinner than twice the
+// contact-angle depth, the continuation from the plate's outer face (a reservoir level
+// lower) cut off the slot's (3 voxels at 5 cells: +30.3% against +18.8% with 10).
+// Measured 2026-12-17 with the contact-angle stage's Newton-step tangential distance
+// (levelset/contact_angle.h): settled from 45 ms on at 1.09–1.12 mm, the 80–160 ms mean
+// 1.105 mm, +6.4% at 10 cells — this test fails the issue's 5%; 5 cells +16.0%
+// (docs/validation.md; before the Newton step +14.8% and +32%). An open fault of issue 6,
+// not a tolerance to widen: the slot meniscus without gravity (test_slot_meniscus.cpp)
+// settles at 40–42° for 45° at 10 cells.
 // CAPILLARY_RISE_STUDY=1 runs it; CAPILLARY_RISE_THETA (degrees, 45), CAPILLARY_RISE_CELLS
-// (10), CAPILLARY_RISE_VISCOSITY (Pa s, 0.02) and CAPILLARY_RISE_END (s, 0.1; the mean is
-// over its second half) vary it.
+// (10), CAPILLARY_RISE_VISCOSITY (Pa s, 0.02), CAPILLARY_RISE_PLATE (voxels, 10) and
+// CAPILLARY_RISE_END (s, 0.1; the mean is over its second half) vary it.
 TEST(CapillaryRise, JurinHeightBetweenPlates) {
     if (!std::getenv("CAPILLARY_RISE_STUDY")) GTEST_SKIP() << "set CAPILLARY_RISE_STUDY=1";
     const double theta = test::numberFromEnv("CAPILLARY_RISE_THETA", 45), gap = 0.001;

@@ -16,15 +16,21 @@ constexpr double kDeg = M_PI / 180.0;
 
 // A contact line along the wall's surface, the liquid meeting the wall at angle θ on one
 // side. A solid voxel at depth h (φs = −h), at tangential distance a from the contact
-// line (a > 0 on the dry side, a < 0 beneath the liquid): the wall point above it reads
-// φf = a on the dry side (its nearest liquid is the contact line) and a sin θ beneath
-// the liquid (its distance to the interface plane).
-struct Voxel { double phiS, phiFAtWall; };
-Voxel besideContactLine(double a, double h, double theta) {
-    return {-h, a >= 0 ? a : a * std::sin(theta)};
+// line (a > 0 on the dry side, a < 0 beneath the liquid). The wall point above it reads
+// φf = a sin θ beneath the liquid (its distance to the interface plane), with slope
+// sin θ along the wall; on the dry side it reads a with slope 1 where the particle
+// surface ends at the wall (its nearest liquid is the contact line), and a sin θ with
+// slope sin θ where the ghost particles have continued the surface through the wall at
+// θ (levelset/fluid_sdf.h): the distance to that continuation.
+struct Voxel { double phiS, phiFAtWall, slope; };
+enum class DrySide { EndsAtWall, ContinuedThroughWall };
+Voxel besideContactLine(double a, double h, double theta, DrySide dry = DrySide::EndsAtWall) {
+    if (a < 0 || dry == DrySide::ContinuedThroughWall)
+        return {-h, a * std::sin(theta), std::sin(theta)};
+    return {-h, a, 1.0};
 }
 double extrapolate(const Voxel& v, double theta) {
-    return contactAngleExtrapolation(v.phiS, theta, v.phiFAtWall);
+    return contactAngleExtrapolation(v.phiS, theta, v.phiFAtWall, v.slope);
 }
 
 TEST(ContactAngleExtrapolation, NinetyDegreesContinuesTheInterfaceStraightDown) {
@@ -50,24 +56,30 @@ TEST(ContactAngleExtrapolation, ZeroDegreesMakesTheSolidLiquid) {
 TEST(ContactAngleExtrapolation, IsTheDistanceToThePlaneAtTheContactAngle) {
     // The interface continued into the solid as the plane through the contact line at θ to
     // the wall: signed distance a sin θ − h cos θ (positive on the air side), on both sides
-    // of the contact line; past 90° the plane runs beneath the liquid (hydrophobic).
-    for (double theta : {15.0, 30.0, 45.0, 60.0, 75.0, 90.0, 120.0, 150.0})
-        for (double a : {-2.0, -0.7, 0.0, 0.7, 2.0})
-            for (double h : {0.3, 1.5, 3.5}) {
-                const double t = theta * kDeg;
-                EXPECT_NEAR(extrapolate(besideContactLine(a, h, t), t),
-                            a * std::sin(t) - h * std::cos(t), 1e-12)
-                    << "θ = " << theta << ", a = " << a << ", h = " << h;
-            }
+    // of the contact line, whether the particle surface ends at the wall or the ghosts
+    // have already continued it (reading a = φf(wall) there would give a sin²θ − h cos θ,
+    // a plane at 35° for 45°); past 90° the plane runs beneath the liquid (hydrophobic).
+    for (DrySide dry : {DrySide::EndsAtWall, DrySide::ContinuedThroughWall})
+        for (double theta : {15.0, 30.0, 45.0, 60.0, 75.0, 90.0, 120.0, 150.0})
+            for (double a : {-2.0, -0.7, 0.0, 0.7, 2.0})
+                for (double h : {0.3, 1.5, 3.5}) {
+                    const double t = theta * kDeg;
+                    EXPECT_NEAR(extrapolate(besideContactLine(a, h, t, dry), t),
+                                a * std::sin(t) - h * std::cos(t), 1e-12)
+                        << "θ = " << theta << ", a = " << a << ", h = " << h
+                        << (dry == DrySide::EndsAtWall ? ", surface ends at the wall"
+                                                       : ", surface continued");
+                }
 }
 
 TEST(ContactAngleExtrapolation, BeneathTheLiquidTheSolidReadsLiquid) {
-    // Under a drop the wall point above reads φf < 0: every angle up to 90° gives φf < 0
-    // in the solid there (it takes part in the pressure solve as liquid).
+    // Under a drop the wall point above reads φf < 0 and is level along the wall (slope
+    // 0): every angle up to 90° gives φf < 0 in the solid there (it takes part in the
+    // pressure solve as liquid).
     for (double theta : {0.0, 30.0, 60.0, 89.0, 90.0})
         for (double h : {0.25, 1.0, 3.0})
             for (double wall : {-0.01, -1.0, -3.0})
-                EXPECT_LT(contactAngleExtrapolation(-h, theta * kDeg, wall), 0.0)
+                EXPECT_LT(contactAngleExtrapolation(-h, theta * kDeg, wall, 0.0), 0.0)
                     << "θ = " << theta << ", h = " << h << ", φf(wall) = " << wall;
 }
 

@@ -1,5 +1,7 @@
 #include "capillary/levelset/contact_angle.h"
 
+#include "capillary/levelset/sampled_gradient.h"
+
 #include <openvdb/tools/FastSweeping.h>
 #include <openvdb/tools/Filter.h>
 #include <openvdb/tools/Interpolation.h>
@@ -70,9 +72,13 @@ openvdb::FloatGrid::Ptr extrapolateContactAngle(const GridGeometry& g,
             const double theta = solids.contactAngle(x);
             if (std::isnan(theta)) continue;
             // The particle surface at the wall point above x (for the voxels beneath it).
-            const openvdb::Vec3d wall = x - double(ps) * solids.normal(x, 0.5 * dx);
+            const openvdb::Vec3d n = solids.normal(x, 0.5 * dx);
+            const openvdb::Vec3d wall = x - double(ps) * n;
             const double atWall = tools::BoxSampler::sample(p, g.worldToIndex(wall));
-            it.setValue(float(contactAngleExtrapolation(ps, theta, atWall)));
+            // |∇t φf| at the wall (header: a = φf(wall) / |∇t φf|).
+            const openvdb::Vec3d grad = sampledGradient(p, g, wall);
+            const double slope = (grad - grad.dot(n) * n).length();
+            it.setValue(float(contactAngleExtrapolation(ps, theta, atWall, slope)));
         }
     });
 

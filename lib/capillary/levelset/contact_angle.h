@@ -41,19 +41,25 @@
 // voxel into the wall (spheres of one voxel radius), so d came out short on the dry side
 // too. Measured on a θ = 90° hemisphere (10 voxels per radius) the talk's values pulled
 // the continuation ½ voxel into the liquid, the contact-line curvature went negative,
-// and the drop spread and blew up within 2 ms (1.5 m/s). Here the tangential term is φf
-// at the wall point above the voxel, x − φs n: on the dry side that is the distance along
-// the wall to the liquid, a, and the result is the talk's sin θ · a + cos θ · φs; on the
-// wetted side it is the distance to the interface, a sin θ where the liquid meets the
-// wall at θ, used as it is. Both are the distance to the plane at θ through the contact
-// line, continuous there, and straight down at 90°.
+// and the drop spread and blew up within 2 ms (1.5 m/s). Here a is read from φf at the
+// wall point above the voxel, x − φs n, by one Newton step along the wall:
+// a = φf(wall) / |∇t φf(wall)|, the tangential slope |∇t φf| clamped to [sin θ, 1].
+// On the dry side of a surface that ends at the wall φf(wall) = a and the slope is 1;
+// where the surface is continued into the solid — beneath the liquid, where it meets the
+// wall at θ, and on the dry side too once the ghost particles (fluid_sdf.h) have carried
+// it through the wall at θ — φf(wall) = a sin θ and the slope is sin θ. Either way the
+// result is a sin θ + cos θ φs, the distance to the plane at θ through the contact line,
+// continuous there and straight down at 90°. (Reading a = φf(wall) on the dry side, as
+// the talk's geometry suggests, counts sin θ twice behind a ghost-continued surface: the
+// continuation then ran at atan(sin²θ / cos θ) — 35° for 45°, 16° for 30° — and a
+// meniscus in a slot settled at 36° for 45° (the capillary rise 15% high).) Beneath a
+// drop the slope is ~0 and the clamp makes the term φf(wall), negative: liquid.
 //
 // Past 90°: the talk stops at 90° because its d is an unsigned distance (DESIGN.md).
 // Read at the wall, the tangential term is signed, and the same formula is the plane at
 // θ for θ ∈ (90°, 180°] too — it then runs beneath the liquid, and the solid under the
 // contact line reads air (hydrophobic). Stable on the 120° sessile drop (apparent
-// 116.4° at 8 voxels per radius, tests/physics/test_sessile_drop.cpp); not yet compared
-// with interFoam's.
+// 117.1° at 8 voxels per radius, tests/physics/test_sessile_drop.cpp).
 //
 // Simplification, the talk's: the continuation is a plane — it ignores the wall's own
 // curvature within the depth.
@@ -77,12 +83,15 @@ struct ContactAngleParams {
 };
 
 // The continued φf at one solid voxel (Algorithm 1 with the tangential distance read at
-// the wall, see the header): φs (m, ≤ 0 in the solid), θ (radians, 0 … π/2), φf at the
-// wall point above the voxel (m). The caller checks φs ≤ 0 and that the voxel's own φf is
-// below depth·dx.
-inline double contactAngleExtrapolation(double phiS, double theta, double phiFAtWall) {
-    const double tangential = phiFAtWall >= 0 ? std::sin(theta) * phiFAtWall  // dry wall
-                                              : phiFAtWall;                   // wetted
+// the wall, see the header): φs (m, ≤ 0 in the solid), θ (radians, 0 … π), φf at the
+// wall point above the voxel (m) and the magnitude of its gradient along the wall there
+// (dimensionless). The caller checks φs ≤ 0 and that the voxel's own φf is below
+// depth·dx.
+inline double contactAngleExtrapolation(double phiS, double theta, double phiFAtWall,
+                                        double slopeAlongWall) {
+    const double s = std::sin(theta);
+    const double slope = std::max(std::min(slopeAlongWall, 1.0), s);  // |∇t φf| ∈ [sin θ, 1]
+    const double tangential = slope > 0 ? phiFAtWall * s / slope : 0.0;  // a sin θ
     return tangential + std::cos(theta) * phiS;
 }
 

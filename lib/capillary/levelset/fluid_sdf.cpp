@@ -1,10 +1,11 @@
 #include "capillary/levelset/fluid_sdf.h"
 
+#include "capillary/levelset/sampled_gradient.h"
+
 #include <openvdb/points/PointConversion.h>
 #include <openvdb/points/PointDataGrid.h>
 #include <openvdb/points/PointRasterizeSDF.h>
 #include <openvdb/tools/FastSweeping.h>
-#include <openvdb/tools/Interpolation.h>
 #include <openvdb/tools/PointIndexGrid.h>
 
 namespace capillary {
@@ -33,14 +34,7 @@ bool wettingGhost(const GridGeometry& g, const SolidSet& solids, const openvdb::
     const openvdb::Vec3d n = solids.normal(x, 0.5 * dx);
     *ghost = x - 2 * phiS * n;
     if (!previous) return true;
-    auto acc = previous->getConstUnsafeAccessor();
-    openvdb::Vec3d grad;
-    for (int a = 0; a < 3; ++a) {
-        openvdb::Vec3d e(0.0);
-        e[a] = 0.5 * dx;
-        grad[a] = (openvdb::tools::BoxSampler::sample(acc, g.worldToIndex(x + e)) -
-                   openvdb::tools::BoxSampler::sample(acc, g.worldToIndex(x - e))) / dx;
-    }
+    const openvdb::Vec3d grad = sampledGradient(previous->getConstUnsafeAccessor(), g, x);
     const openvdb::Vec3d gt = grad - grad.dot(n) * n;
     if (gt.length() <= 0.5) return true;
     // cot θ, the shear per unit height; at most 2R along the wall (θ → 0).
