@@ -4,6 +4,7 @@
 #include "capillary/core/scene.h"
 #include "capillary/sim/simulation.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <functional>
 #include <vector>
@@ -24,6 +25,19 @@ inline void runUntil(Simulation& sim, double end,
         const SubstepStats s = sim.substep(ts);
         if (each) each(s);
     }
+}
+
+// The height y (m) of the highest φf crossing in the cell column (i, ·, k), the liquid
+// below it; NaN when the column has none.
+inline double surfaceHeightInColumn(const Simulation& sim, int i, int k) {
+    const GridGeometry& g = sim.geometry();
+    auto acc = sim.fluidSdf().getConstAccessor();
+    for (int j = g.cells()[1] - 2; j >= 0; --j) {
+        const double a = acc.getValue(openvdb::Coord(i, j, k));
+        const double b = acc.getValue(openvdb::Coord(i, j + 1, k));
+        if (a < 0 && b >= 0) return g.cellCenter(openvdb::Coord(i, j, k))[1] + g.dx() * a / (a - b);
+    }
+    return std::nan("");
 }
 
 inline openvdb::Vec3d particleCentroid(const Particles& p) {

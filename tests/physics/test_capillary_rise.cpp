@@ -24,22 +24,14 @@ struct Rise { double column = 0, outside = 0; };
 // highest φf crossing of each column (the liquid below it).
 double meanSurfaceHeight(const Simulation& sim, double x0, double x1) {
     const GridGeometry& g = sim.geometry();
-    auto acc = sim.fluidSdf().getConstAccessor();
     double sum = 0;
     int n = 0;
     for (int i = 0; i < g.cells()[0]; ++i) {
         const double x = g.cellCenter(openvdb::Coord(i, 0, 0))[0];
         if (x < x0 || x > x1) continue;
         for (int k = 0; k < g.cells()[2]; ++k) {
-            for (int j = g.cells()[1] - 2; j >= 0; --j) {
-                const double a = acc.getValue(openvdb::Coord(i, j, k));
-                const double b = acc.getValue(openvdb::Coord(i, j + 1, k));
-                if (a < 0 && b >= 0) {
-                    sum += g.cellCenter(openvdb::Coord(i, j, k))[1] + g.dx() * a / (a - b);
-                    ++n;
-                    break;
-                }
-            }
+            const double h = test::surfaceHeightInColumn(sim, i, k);
+            if (std::isfinite(h)) sum += h, ++n;
         }
     }
     return n ? sum / n : std::nan("");

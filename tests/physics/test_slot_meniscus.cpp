@@ -28,20 +28,12 @@ namespace {
 
 // Height (m) of the highest φf crossing in cell column i, averaged over z.
 double columnHeight(const Simulation& sim, int i) {
-    const GridGeometry& g = sim.geometry();
-    auto acc = sim.fluidSdf().getConstAccessor();
     double sum = 0;
     int n = 0;
-    for (int k = 0; k < g.cells()[2]; ++k)
-        for (int j = g.cells()[1] - 2; j >= 0; --j) {
-            const double a = acc.getValue(openvdb::Coord(i, j, k));
-            const double b = acc.getValue(openvdb::Coord(i, j + 1, k));
-            if (a < 0 && b >= 0) {
-                sum += g.cellCenter(openvdb::Coord(i, j, k))[1] + g.dx() * a / (a - b);
-                ++n;
-                break;
-            }
-        }
+    for (int k = 0; k < sim.geometry().cells()[2]; ++k) {
+        const double h = test::surfaceHeightInColumn(sim, i, k);
+        if (std::isfinite(h)) sum += h, ++n;
+    }
     return n ? sum / n : std::nan("");
 }
 
