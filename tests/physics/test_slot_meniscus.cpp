@@ -6,8 +6,8 @@
 // (test_capillary_rise.cpp): Jurin's height is 2σ cos θ / (ρ g w) for the angle this
 // meniscus settles at. Half the slot is simulated (x = 0 the symmetry plane between the
 // plates), 4 voxels deep in z between free-slip walls (a 2-D slot); the plate is a box
-// collider 20 voxels thick (thinner than twice the contact-angle depth, the two faces'
-// continuations meet inside it: README, limitations).
+// collider 20 voxels thick (a solid thinner than twice the contact-angle depth is
+// continued from both faces, which meet inside it: README, limitations).
 //
 // Measured (2026-12-17, 10 cells across the gap, 30 ms, μ 0.02 Pa s to settle it):
 // θ = 45° → 42.35° (39.02° before the contact-angle stage read the tangential distance
