@@ -1,19 +1,23 @@
 // Curvature of a level set (levelset/curvature.h) against spheres and cylinders.
 //
-// References: the default, a paraboloid fitted to the interface crossings within 2 voxels,
-// measures the surface's own curvature, so every cell within one voxel of a sphere of
-// radius R must read 2/R (1/R for a cylinder). A paraboloid is not a sphere: the fit is
-// biased by O((dx/R)²), measured +2.2% at R = 8 voxels (max 4.6%) and +0.56% at 16 (max
-// 3.2%, a few cells whose nearest crossings are one-sided). Asserted: mean within 3% and
-// every cell within 5% at R = 8, 1% and 4% at 16, the bias falling at least 3× (second
-// order: 4×); the same at R = 8 beside a domain wall where φ is known only inside the
-// domain (the fit reads the mirror image), and for a cylinder. Central differences
-// (fit_radius 0) measure the level set through the cell, a sphere of radius R + φ for an
-// exact distance: κ = 2/(R + φ) there, within 1% on average and 3% everywhere (truncation
-// error O(dx²/R²)). The clamp must bound |κ| at limit/dx.
+// References: the default, a paraboloid fitted to the interface crossings within 2 voxels
+// and refitted less the quartic its Hessian implies (levelset/curvature.h), measures the
+// surface's own curvature, so every cell within one voxel of a sphere of radius R must
+// read 2/R (1/R for a cylinder, −1/R for a concave one, the meniscus). The paraboloid
+// alone is biased by O((dx/R)²): +2.2% at R = 8 voxels, +0.56% at 16, +1.7% on the
+// cylinder, +2.0% on the concave cylinder of 7 voxels; with the quartic (measured
+// 2026-12-17) +0.05%, +0.04%, +0.09%, −0.04%, every cell within 2.7% (the crossings'
+// linear interpolation). Asserted: the mean within 1% and every cell within 4% at R = 8
+// and 16, the same for the cylinders and at R = 8 beside a domain wall where φ is known
+// only inside the domain (the fit reads the mirror image) — the uncorrected paraboloid
+// fails the 1% at 8 voxels. Central differences (fit_radius 0) measure the level set
+// through the cell, a sphere of radius R + φ for an exact distance: κ = 2/(R + φ) there,
+// within 1% on average and 3% everywhere (truncation error O(dx²/R²)). The clamp must
+// bound |κ| at limit/dx.
 #include "capillary/levelset/curvature.h"
 
 #include <gtest/gtest.h>
+#include <openvdb/tools/ChangeBackground.h>
 
 #include <cmath>
 
@@ -83,9 +87,7 @@ GridGeometry geometryAround(double halfExtent, double dx) {
 }  // namespace
 
 TEST(Curvature, SphereIsTwoOverR) {
-    // The paraboloid misses the sphere's ρ⁴/(8R³): a bias O((dx/R)²), +2% at R = 8 voxels.
     const double dx = 1e-4;
-    double bias[2] = {0, 0};
     for (int i = 0; i < 2; ++i) {
         const double R = (8 << i) * dx;
         const GridGeometry g = geometryAround(R + 4 * dx, dx);
@@ -95,11 +97,9 @@ TEST(Curvature, SphereIsTwoOverR) {
         std::printf("sphere R = %d dx, fitted: mean kappa/(2/R) = %.4f, max error %.2f%% over %d cells\n", 8 << i,
                     s.mean, 100 * s.maxRelErr, s.n);
         ASSERT_GT(s.n, 100);
-        EXPECT_NEAR(s.mean, 1.0, i == 0 ? 0.03 : 0.01);
-        EXPECT_LT(s.maxRelErr, i == 0 ? 0.05 : 0.04);
-        bias[i] = s.mean - 1;
+        EXPECT_NEAR(s.mean, 1.0, 0.01);
+        EXPECT_LT(s.maxRelErr, 0.04);
     }
-    EXPECT_LT(std::abs(bias[1]), std::abs(bias[0]) / 3);  // second order: 1/4
 }
 
 TEST(Curvature, DifferencesAreTheLevelSetsCurvature) {
@@ -137,8 +137,8 @@ TEST(Curvature, FitBesideADomainWallReadsTheMirrorImage) {
     std::printf("octant R = 8 dx, fitted: mean kappa/(2/R) = %.4f, max error %.2f%% over %d cells\n", s.mean,
                 100 * s.maxRelErr, s.n);
     ASSERT_GT(s.n, 50);
-    EXPECT_NEAR(s.mean, 1.0, 0.03);
-    EXPECT_LT(s.maxRelErr, 0.05);
+    EXPECT_NEAR(s.mean, 1.0, 0.01);
+    EXPECT_LT(s.maxRelErr, 0.04);
 }
 
 TEST(Curvature, CylinderIsOneOverR) {
@@ -150,8 +150,24 @@ TEST(Curvature, CylinderIsOneOverR) {
     std::printf("cylinder R = 8 dx, fitted: mean kappa/(1/R) = %.4f, max error %.2f%%\n", s.mean,
                 100 * s.maxRelErr);
     ASSERT_GT(s.n, 100);
-    EXPECT_NEAR(s.mean, 1.0, 0.03);
-    EXPECT_LT(s.maxRelErr, 0.05);
+    EXPECT_NEAR(s.mean, 1.0, 0.01);
+    EXPECT_LT(s.maxRelErr, 0.04);
+}
+
+// The meniscus of a 45° slot 10 cells across: the liquid outside a cylinder of 7 voxels.
+TEST(Curvature, ConcaveCylinderIsMinusOneOverR) {
+    const double dx = 1e-4, R = 7 * dx;
+    const GridGeometry g = geometryAround(12 * dx, dx);
+    auto phi = exactSdf(g, R, /*axis=*/2);
+    for (auto it = phi->beginValueOn(); it; ++it) it.setValue(-*it);
+    openvdb::tools::changeBackground(phi->tree(), -phi->background());
+    const auto kappa = computeCurvature(g, *phi, {});
+    const Stats s = compare(*phi, *kappa, dx, -R, 1, /*axis=*/2, /*axialCells=*/10, /*atSurface=*/true);
+    std::printf("concave cylinder R = 7 dx, fitted: mean kappa/(-1/R) = %.4f, max error %.2f%%\n", s.mean,
+                100 * s.maxRelErr);
+    ASSERT_GT(s.n, 100);
+    EXPECT_NEAR(s.mean, 1.0, 0.01);
+    EXPECT_LT(s.maxRelErr, 0.04);
 }
 
 TEST(Curvature, ClampedAtLimitOverDx) {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace capillary {
 
@@ -37,6 +38,9 @@ double meanCurvatureSum(const openvdb::FloatGrid::ConstAccessor& acc, const open
                        2 * (fx * fy * fxy + fx * fz * fxz + fy * fz * fyz);
     return num / (g2 * std::sqrt(g2)) / dx;
 }
+
+// An interface crossing in the fit's frame (u, v in voxels) and its weight.
+struct Crossing { double u, v, w; };
 
 // κ at c from a weighted least-squares paraboloid through the interface crossings (see the
 // header): h(u, v) = a + b u + c v + d u² + e uv + f v² in the frame (t1, t2, n) at c, n the
@@ -75,6 +79,8 @@ bool fittedCurvature(const GridGeometry& g, const openvdb::FloatGrid::ConstAcces
     Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
     Eigen::Matrix<double, 6, 1> rhs = Eigen::Matrix<double, 6, 1>::Zero();
     int count = 0;
+    thread_local std::vector<Crossing> crossings;
+    crossings.clear();
     for (int i = -radius; i <= radius; ++i)
         for (int j = -radius; j <= radius; ++j)
             for (int l = -radius; l <= radius; ++l) {
@@ -92,13 +98,29 @@ bool fittedCurvature(const GridGeometry& g, const openvdb::FloatGrid::ConstAcces
                     b << 1, u, v, u * u, u * v, v * v;
                     A.selfadjointView<Eigen::Lower>().rankUpdate(b, w);
                     rhs += w * h * b;
+                    crossings.push_back({u, v, w});
                     ++count;
                 }
             }
     if (count < 10) return false;
     const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(A.selfadjointView<Eigen::Lower>());
     if (ldlt.info() != Eigen::Success || !ldlt.isPositive() || ldlt.rcond() < 1e-8) return false;
-    const Eigen::Matrix<double, 6, 1> x = ldlt.solve(rhs);
+    Eigen::Matrix<double, 6, 1> x = ldlt.solve(rhs);
+    // The quartic a sphere or a cylinder adds to the paraboloid, h = ½ ρᵀHρ + (ρᵀHρ)(ρᵀH²ρ)/8
+    // (exact to fourth order for both), from the first fit's Hessian H: the crossings'
+    // heights less it, refitted with the same matrix (see the header).
+    {
+        const double Huu = 2 * x[3], Huv = x[4], Hvv = 2 * x[5];
+        Eigen::Matrix<double, 6, 1> r = rhs;
+        for (const Crossing& q : crossings) {
+            const double Hu = Huu * q.u + Huv * q.v, Hv = Huv * q.u + Hvv * q.v;  // Hρ
+            const double quartic = (q.u * Hu + q.v * Hv) * (Hu * Hu + Hv * Hv) / 8;
+            Eigen::Matrix<double, 6, 1> b;
+            b << 1, q.u, q.v, q.u * q.u, q.u * q.v, q.v * q.v;
+            r -= q.w * quartic * b;
+        }
+        x = ldlt.solve(r);
+    }
     const double hu = x[1], hv = x[2], huu = 2 * x[3], huv = x[4], hvv = 2 * x[5];
     *kappa = -((1 + hv * hv) * huu - 2 * hu * hv * huv + (1 + hu * hu) * hvv) /
              std::pow(1 + hu * hu + hv * hv, 1.5) / dx;
