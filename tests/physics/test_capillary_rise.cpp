@@ -83,12 +83,12 @@ colliders:
 // as a 20–40 ms mean). The plates are 10 voxels thick: thinner than twice the
 // contact-angle depth, the continuation from the plate's outer face (a reservoir level
 // lower) cut off the slot's (3 voxels at 5 cells: +30.3% against +18.8% with 10).
-// Measured 2026-12-17 with the contact-angle stage's Newton-step tangential distance
-// (levelset/contact_angle.h): settled from 45 ms on at 1.09–1.12 mm, the 80–160 ms mean
-// 1.105 mm, +6.4% at 10 cells — this test fails the issue's 5%; 5 cells +16.0%
-// (docs/validation.md; before the Newton step +14.8% and +32%). An open fault of issue 6,
-// not a tolerance to widen: the slot meniscus without gravity (test_slot_meniscus.cpp)
-// settles at 40–42° for 45° at 10 cells.
+// Measured 2026-12-17 with the curvature fit's quartic (levelset/curvature.h): settled
+// from 55 ms on at 1.067–1.076 mm, the 80–160 ms mean 1.070 mm, +3.1% at 10 cells (the
+// issue's 5%; +6.4% before the quartic, +14.8% before the contact-angle stage's Newton
+// step); 5 cells +16.2% (the 125–250 ms mean; END 0.25, it climbs until ~110 ms). What
+// is left is the meniscus's own angle (test_slot_meniscus.cpp: 42.3° for 45° at 10
+// cells), docs/validation.md.
 // CAPILLARY_RISE_STUDY=1 runs it; CAPILLARY_RISE_THETA (degrees, 45), CAPILLARY_RISE_CELLS
 // (10), CAPILLARY_RISE_VISCOSITY (Pa s, 0.02), CAPILLARY_RISE_PLATE (voxels, 10) and
 // CAPILLARY_RISE_END (s, 0.1; the mean is over its second half) vary it.

@@ -9,11 +9,13 @@
 // collider 20 voxels thick (a solid thinner than twice the contact-angle depth is
 // continued from both faces, which meet inside it: README, limitations).
 //
-// Measured (2026-12-17, 10 cells across the gap, 30 ms, μ 0.02 Pa s to settle it):
-// θ = 45° → 42.35° (39.02° before the contact-angle stage read the tangential distance
-// by a Newton step along the wall, levelset/contact_angle.h), 43.03° at 20 cells;
-// θ = 60° → 61.29° (59.50°); θ = 30° → 22.4° (20.35°), not asserted: the low angles are
-// an open fault of issue 6 (docs/validation.md).
+// Measured (2026-12-17, 10 cells across the gap, 30 ms, μ 0.02 Pa s to settle it), arc /
+// pressure: θ = 45° → 42.30° / 41.65° (39.02° / 36.4° before the contact-angle stage read
+// the tangential distance by a Newton step along the wall, levelset/contact_angle.h;
+// 42.36° / 40.22° before the curvature fit's quartic), 43.05° / 42.93° at 20 cells;
+// θ = 60° → 61.30° / 60.90°; θ = 30° → 22.28° / 20.59°, not asserted: the low angles are
+// an open fault of issue 6 — the ghost particles' shear on a curved surface
+// (docs/validation.md, "Where the rest of the 45° meniscus's error lives").
 #include "drop_util.h"
 
 #include <fmt/format.h>
