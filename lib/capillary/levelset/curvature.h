@@ -22,24 +22,26 @@
 // grid edges where φf changes sign, the pressure's interface points — within r voxels
 // (a cube; squared tent weights), in the frame of the normal at the cell: the mean
 // curvature of the surface at its point nearest the cell, the same for every cell beside
-// it. A paraboloid is not a sphere: fitted alone, it misses the sphere's ρ⁴/(8R³) and
-// reads κ high by O((r/R)²) — +2.2% on an exact sphere of 8 voxels, +1.7% on a cylinder,
-// +2.0% on the concave cylinder of a 45° meniscus 10 cells across (7 voxels), which set
-// that meniscus's pressure 2° of contact angle too wetting. So the fit is done twice: the
-// second time the crossings' heights less the quartic (ρᵀHρ)(ρᵀH²ρ)/8 implied by the
-// first fit's Hessian H (in the frame's u, v), exact to fourth order for spheres and
-// cylinders; one pass, on the same normal matrix, takes those to +0.05%, +0.09% and
-// −0.04% (a second pass changes them by < 0.2%). Why not the differences: the particle surface is bumpy at the particle spacing,
+// it. Why not the differences: the particle surface is bumpy at the particle spacing,
 // and the differences' κ, nonlinear in φ, turns those bumps into a bias — its mean on a
 // resting drop is 15–25% above 2/R (docs/surface-tension.md §4c), and the Laplace jump of
 // a whole drop was +7.7% at R/dx = 8 and +14% at 16. A fit is linear in the crossings'
-// heights, so the bumps average out: +3.4–3.9% at 8 and +1.3% at 16, octant or whole,
-// with the spurious currents 5–10× lower (§6 there; those figures predate the quartic). Near a domain wall the crossings are
-// read from φf's mirror image, which is what the walls' symmetry means (fluid_sdf.h).
+// heights, so the bumps average out, with the spurious currents 5–10× lower (§6 there).
+// A paraboloid is not a sphere: fitted alone, it misses the sphere's ρ⁴/(8R³) and reads κ
+// high by O((r/R)²) — +2.2% on an exact sphere of 8 voxels, +1.7% on a cylinder, +2.0% on
+// the concave cylinder of a 45° meniscus 10 cells across (7 voxels), which set that
+// meniscus's pressure 2° of contact angle too wetting. So the fit is done twice: the
+// second time the crossings' heights less the quartic (ρᵀHρ)(ρᵀH²ρ)/8 implied by the
+// first fit's Hessian H (in the frame's u, v), exact to fourth order for spheres and
+// cylinders; one pass, on the same normal matrix, takes those to +0.05%, +0.09% and
+// −0.04% (a second pass changes them by < 0.2%). The Laplace jump of a drop then reads
+// +1.2% at R/dx = 8 and +0.6% at 16, octant or whole (+3.4–3.9% and +1.3% before).
+// Near a domain wall the crossings are read from φf's mirror image, which is what the
+// walls' symmetry means (fluid_sdf.h).
 // The fit needs ≥ 10 crossings and a well-conditioned system (rcond ≥ 1e-8); where it
 // has not (a thin sheet, a droplet of a few voxels) the differences stand. On an exact
-// sphere of 8 voxels it is within 0.1% of 2/R on average (tests/physics/test_curvature.cpp). The
-// tent is squared because a flat one (weights down to ⅓ at r) let a whole drop's
+// sphere of 8 voxels it is within 0.1% of 2/R on average (tests/physics/test_curvature.cpp).
+// The tent is squared because a flat one (weights down to ⅓ at r) let a whole drop's
 // surface roughen over 1000 substeps (its liquid volume grew 9%); squared, it stays
 // within 2%. r = 1 finds too few crossings (κ noisier, +2.8% and U* 0.29 at R/dx = 8);
 // r = 3 smooths too much (the same roughening).
