@@ -14,8 +14,19 @@
 // through the cell, a sphere of radius R + φ for an exact distance: κ = 2/(R + φ) there,
 // within 1% on average and 3% everywhere (truncation error O(dx²/R²)). The clamp must
 // bound |κ| at limit/dx.
+// Across a wetting wall (the ghosts' shear, levelset/fluid_sdf.h) the fit also reports the
+// normal curvature in the direction across the wall: 1/R for a cylinder lying on the wall
+// or a sphere cut by it, 0 for a cylinder standing on it (its axis is that direction);
+// measured at R = 8 voxels (2026-12-18) mean 1.0072/R over [0.974, 1.064]/R (lying),
+// 1.0042/R over [0.968, 1.102]/R (sphere; the extremes 2 voxels off the surface), and
+// within 0.002/R of 0 (standing). Asserted: the mean within 2% of 1/R, every cell within
+// 12%, and within 0.05/R of 0 for the standing cylinder.
 #include "capillary/levelset/curvature.h"
 
+#include "capillary/core/scene.h"
+#include "capillary/geometry/solid_set.h"
+
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <openvdb/tools/ChangeBackground.h>
 
@@ -198,4 +209,56 @@ TEST(Curvature, SmoothingKeepsSphereCurvature) {
     std::printf("sphere R = 8 dx, 1 smoothing pass: mean kappa/(2/(R+phi)) = %.4f, max error %.2f%%\n",
                 s.mean, 100 * s.maxRelErr);
     EXPECT_NEAR(s.mean, 1.0, 0.05);
+}
+
+namespace {
+
+// κ⊥ (levelset/curvature.h) on the cells it is given for a wetting half-space y ≥ −3 dx
+// cutting the exact SDF `phi`, in units of 1/R: {mean, least, largest, cells}.
+struct AcrossStats { double mean = 0, least = INFINITY, largest = -INFINITY; int n = 0; };
+
+AcrossStats curvatureAcrossTheWall(const GridGeometry& g, const openvdb::FloatGrid& phi, double R) {
+    const double dx = g.dx();
+    const std::string yaml = fmt::format(R"(
+domain: {{min: [{0}, {0}, {0}], max: [{1}, {1}, {1}], dx: {2}}}
+colliders:
+  - half_space: {{point: [0, {3}, 0], normal: [0, 1, 0], contact_angle: 45}}
+)",
+                                         g.min()[0], -g.min()[0], dx, -3 * dx);
+    const Scene scene = loadSceneFromString(yaml, "<curvature across a wall>");
+    const SolidSet solids(scene.colliders, g);
+    openvdb::FloatGrid::Ptr across;
+    computeCurvature(g, phi, {}, &solids, &across);
+    AcrossStats s;
+    if (!across) return s;
+    for (auto it = across->cbeginValueOn(); it; ++it) {
+        const double v = *it * R;
+        s.mean += v, s.least = std::min(s.least, v), s.largest = std::max(s.largest, v), ++s.n;
+    }
+    s.mean /= std::max(1, s.n);
+    return s;
+}
+
+}  // namespace
+
+TEST(Curvature, AcrossAWallIsTheNormalCurvaturePerpendicularToTheContactLine) {
+    const double dx = 1e-4, R = 8 * dx;
+    const GridGeometry g = geometryAround(12 * dx, dx);
+    struct Shape { const char* name; int axis; double expected; };
+    for (const Shape& shape : {Shape{"cylinder lying on the wall", 2, 1.0},
+                               Shape{"sphere cut by the wall", -1, 1.0},
+                               Shape{"cylinder standing on the wall", 1, 0.0}}) {
+        const auto phi = exactSdf(g, R, shape.axis, openvdb::Vec3d(0.3 * dx, 0.1 * dx, 0));
+        const AcrossStats s = curvatureAcrossTheWall(g, *phi, R);
+        std::printf("%s, R = 8 dx: kappa_perp R mean %.4f (exact %.0f), range [%.4f, %.4f] over %d cells\n",
+                    shape.name, s.mean, shape.expected, s.least, s.largest, s.n);
+        ASSERT_GT(s.n, 50) << shape.name;
+        if (shape.expected == 0) {
+            EXPECT_LT(std::max(-s.least, s.largest), 0.05) << shape.name;
+        } else {
+            EXPECT_NEAR(s.mean, shape.expected, 0.02) << shape.name;
+            EXPECT_GT(s.least, shape.expected - 0.12) << shape.name;
+            EXPECT_LT(s.largest, shape.expected + 0.12) << shape.name;
+        }
+    }
 }

@@ -90,7 +90,8 @@ TEST(SessileDrop, NinetyDegreesKeepsTheHemisphere) {
     // The hemisphere is already the θ = 90° cap: it must stay (angle within 3°, base
     // radius within 5% of R0). Measured at R0/dx = 8 (2026-12-17, fitted curvature,
     // capillary_cfl 1): 87.27°, 1.010 mm, level-set drift 0.41% (central differences at
-    // c = 0.5: 89.77°, 0.992 mm).
+    // c = 0.5: 89.77°, 0.992 mm); 2026-12-18 with the ghosts' shear corrected for the
+    // surface's curvature (levelset/fluid_sdf.h): 87.31°, 1.009 mm.
     const CapHistory h = relax(90, 8, 0.03, 0.02);
     EXPECT_NEAR(h.meanAngle / kDeg, 90.0, 3.0);
     EXPECT_NEAR(h.meanBase, kR0, 0.05 * kR0);
@@ -101,7 +102,8 @@ TEST(SessileDrop, NinetyDegreesKeepsTheHemisphere) {
 TEST(SessileDrop, SixtyDegreesSpreadsToItsCap) {
     // θ = 60°: the cap of the hemisphere's volume has base radius 1.276 mm. Measured at
     // R0/dx = 8 (2026-12-17, fitted curvature, c = 1): 60.67°, base 1.299 mm (+1.8%),
-    // inviscid (damped, μ = 0.02: 59.08°, +0.5%; docs/validation.md). The issue asks ±3°
+    // inviscid (damped, μ = 0.02: 59.08°, +0.5%; docs/validation.md); 2026-12-18, the ghosts'
+    // shear corrected: 61.48°, 1.289 mm (+1.0%). The issue asks ±3°
     // and 5% at 16 voxels per radius; this holds them at 8.
     const CapHistory h = relax(60, 8, 0.03, 0.02);
     const double cap = test::capBaseRadius(kHemisphereVolume, 60 * kDeg);
@@ -118,7 +120,8 @@ TEST(SessileDrop, HundredTwentyDegreesContractsToItsCap) {
     // Past 90° (the plane continued beneath the liquid, levelset/contact_angle.h): the
     // cap of the hemisphere's volume at 120° has base radius 0.727 mm. Measured at
     // R0/dx = 8 (2026-12-17, fitted curvature, c = 1): 116.87°, base 0.742 mm (+2.1%),
-    // level-set drift 3.08%.
+    // level-set drift 3.08%; 2026-12-18, the ghosts' shear corrected: 116.33°, 0.747 mm
+    // (+2.8%).
     const CapHistory h = relax(120, 8, 0.03, 0.02);
     const double cap = test::capBaseRadius(kHemisphereVolume, 120 * kDeg);
     EXPECT_NEAR(h.meanAngle / kDeg, 120.0, 5.0);
@@ -182,7 +185,9 @@ TEST(SessileDrop, DISABLED_FullWettingFilmKeepsItsMassAtTheDefaultParticleCap) {
 
 // Low angles, where the inviscid drop rocks hardest, with the rocking damped (relax()
 // above): θ = 45° at R0/dx = 8, μ = 0.02 Pa·s, 30 ms, the mean over the last 10 ms.
-// Reference: the cap of the hemisphere's volume, 45°, base 1.449 mm. Measured 2026-12-17:
+// Reference: the cap of the hemisphere's volume, 45°, base 1.449 mm. Measured 2026-12-18
+// with the ghosts' shear corrected (levelset/fluid_sdf.h): 44.87°, base 1.473 mm (+1.7%);
+// 2026-12-17:
 // 44.1–44.3° over 12–40 ms, base 1.481 mm (+2.2%), apex 0.599 mm (cap 0.600). The
 // issue's ±3° and 5% (asked at 16 voxels per radius) are asserted at 8.
 TEST(SessileDrop, FortyFiveDegreesSettlesToItsCapWhenItsRockingIsDamped) {

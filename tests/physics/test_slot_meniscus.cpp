@@ -9,13 +9,15 @@
 // collider 20 voxels thick (a solid thinner than twice the contact-angle depth is
 // continued from both faces, which meet inside it: README, limitations).
 //
-// Measured (2026-12-17, 10 cells across the gap, 30 ms, μ 0.02 Pa s to settle it), arc /
-// pressure: θ = 45° → 42.30° / 41.65° (39.02° / 36.4° before the contact-angle stage read
-// the tangential distance by a Newton step along the wall, levelset/contact_angle.h;
-// 42.36° / 40.22° before the curvature fit's quartic), 43.05° / 42.93° at 20 cells;
-// θ = 60° → 61.30° / 60.90°; θ = 30° → 22.28° / 20.59°, not asserted: the low angles are
-// an open fault of issue 6 — the ghost particles' shear on a curved surface
-// (docs/validation.md, "Where the rest of the 45° meniscus's error lives").
+// Measured (10 cells across the gap, 30 ms, μ 0.02 Pa s to settle it), arc / pressure,
+// with the ghosts' shear corrected for the meniscus's curvature (2026-12-18, δ = 0.3 voxel,
+// levelset/fluid_sdf.h): θ = 45° → 45.48° / 44.58°, 60° → 61.81° / 61.40°, 30° → 26.68° /
+// 26.39°. Sheared at θ itself (2026-12-17) they read 42.30° / 41.65°, 61.30° / 60.90° and
+// 22.28° / 20.59° (45° at 20 cells 43.05° / 42.93°): the ghosts continue the particle
+// cloud at θ, and the surface a fraction of a voxel outside the cloud meets the wall at
+// another angle when it is curved (docs/validation.md, "Where the rest of the 45° meniscus's error
+// lives"). Asserted: the arc within 3° at 45° and 60°, within 4° at 30° (a radius of 5.8
+// voxels; sheared at θ it reads 7.7° low), the pressure's angle within 6°.
 #include "drop_util.h"
 
 #include <fmt/format.h>
@@ -114,6 +116,12 @@ TEST(SlotMeniscus, SixtyDegreesIsAnArcMeetingThePlatesAtTheContactAngle) {
     const Meniscus m = settle(60, 10, 0.03);
     EXPECT_NEAR(m.apparentAngle, 60, 3);
     EXPECT_NEAR(m.pressureAngle, 60, 6);
+}
+
+TEST(SlotMeniscus, ThirtyDegreesIsAnArcMeetingThePlatesAtTheContactAngle) {
+    const Meniscus m = settle(30, 10, 0.03);
+    EXPECT_NEAR(m.apparentAngle, 30, 4);
+    EXPECT_NEAR(m.pressureAngle, 30, 6);
 }
 
 }  // namespace

@@ -473,6 +473,7 @@ Scene Loader::read(const YAML::Node& r) const {
     s.fluid.contactExtrapolation.depthVoxels = number(ce["depth"]);
     s.fluid.contactExtrapolation.smoothingIterations = integer(ce["smoothing_iterations"]);
     s.fluid.contactExtrapolation.smoothingBandVoxels = number(ce["smoothing_band"]);
+    s.fluid.contactExtrapolation.ghostOffsetVoxels = number(ce["ghost_offset"]);
     for (const YAML::Node& e : r["fluid"]["bodies"]) {
         const auto kv = *e.begin();
         FluidBody b;

@@ -2,10 +2,12 @@
 
 #include <Eigen/Dense>
 #include <openvdb/tools/Filter.h>
+#include <openvdb/tools/Prune.h>
 #include <openvdb/tree/LeafManager.h>
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 namespace capillary {
@@ -50,8 +52,12 @@ struct Crossing { double u, v, w; };
 // squared tent (1 − |x_Γ − c|/(radius + 1))². False (κ left to the differences) with
 // fewer than 10 crossings or a fit too ill-conditioned to trust (a sheet's two sides, a
 // droplet of a few voxels).
+// With `wallNormal`, also the normal curvature of the paraboloid in the direction across
+// that wall (the wall normal's part in the tangent plane; 0 where the surface is nearly
+// parallel to the wall), same sign convention, into *acrossWall.
 bool fittedCurvature(const GridGeometry& g, const openvdb::FloatGrid::ConstAccessor& p,
-                     const openvdb::Coord& c, int radius, double dx, double* kappa) {
+                     const openvdb::Coord& c, int radius, double dx, double* kappa,
+                     const openvdb::Vec3d* wallNormal = nullptr, double* acrossWall = nullptr) {
     using openvdb::Coord;
     using openvdb::Vec3d;
     // φ on the cube of cells the fit reads (radius + 1 along each axis for the edges), once.
@@ -122,15 +128,26 @@ bool fittedCurvature(const GridGeometry& g, const openvdb::FloatGrid::ConstAcces
         x = ldlt.solve(r);
     }
     const double hu = x[1], hv = x[2], huu = 2 * x[3], huv = x[4], hvv = 2 * x[5];
-    *kappa = -((1 + hv * hv) * huu - 2 * hu * hv * huv + (1 + hu * hu) * hvv) /
-             std::pow(1 + hu * hu + hv * hv, 1.5) / dx;
+    const double slope = std::pow(1 + hu * hu + hv * hv, 1.5);
+    *kappa = -((1 + hv * hv) * huu - 2 * hu * hv * huv + (1 + hu * hu) * hvv) / slope / dx;
+    if (wallNormal) {
+        double eu = wallNormal->dot(t1), ev = wallNormal->dot(t2);
+        const double e = std::hypot(eu, ev);
+        if (e < 0.1) {
+            *acrossWall = 0;
+        } else {
+            eu /= e, ev /= e;
+            *acrossWall = -(huu * eu * eu + 2 * huv * eu * ev + hvv * ev * ev) / slope / dx;
+        }
+    }
     return true;
 }
 
 }  // namespace
 
 openvdb::FloatGrid::Ptr computeCurvature(const GridGeometry& g, const openvdb::FloatGrid& phi,
-                                         const CurvatureParams& params) {
+                                         const CurvatureParams& params, const SolidSet* wetting,
+                                         openvdb::FloatGrid::Ptr* acrossWalls) {
     using namespace openvdb;
     const double dx = g.dx();
     const FloatGrid* source = &phi;
@@ -149,25 +166,53 @@ openvdb::FloatGrid::Ptr computeCurvature(const GridGeometry& g, const openvdb::F
     kappa->tree().voxelizeActiveTiles();
     const float near = float(2 * dx);
     const float kMax = float(params.limit / dx);
+    FloatGrid::Ptr across;
+    if (wetting && acrossWalls && params.fitRadius > 0) {
+        across = FloatGrid::create(0.f);
+        across->setTransform(g.transform());
+        across->setName("curvature_across_walls");
+        across->tree().topologyUnion(kappa->tree());
+    }
     tree::LeafManager<FloatTree> leaves(kappa->tree());
     leaves.foreach([&](FloatTree::LeafNodeType& leaf, size_t) {
         auto acc = source->getConstAccessor();
+        std::optional<FloatGrid::Accessor> out;
+        if (across) out.emplace(across->getAccessor());
         for (auto it = leaf.beginValueOn(); it; ++it) {
             const Coord c = it.getCoord();
             if (std::abs(acc.getValue(c)) >= near) {
                 leaf.setValueOff(it.pos(), 0.f);
+                if (out) out->setValueOff(c, 0.f);
                 continue;
             }
             // The fit where the pressure reads κ: the cells on either side of a crossing,
             // all within a voxel of the surface; the differences beyond (kept for the
-            // output's curvature grid and the clamp's reach).
+            // output's curvature grid and the clamp's reach). Beside a wetting wall the same
+            // fit also gives κ across it, for the ghosts (fluid_sdf.h), out to 2 voxels.
             const bool read = std::abs(acc.getValue(c)) < float(dx);
             double k = 0;
-            if (params.fitRadius <= 0 || !read || !fittedCurvature(g, acc, c, params.fitRadius, dx, &k))
-                k = meanCurvatureSum(acc, c, dx);
+            bool fitted = false, tried = false;
+            if (out) {
+                const openvdb::Vec3d x = g.cellCenter(c);
+                const double ps = wetting->phi(x);
+                double kw = 0;
+                if (ps > -dx && ps < 3 * dx && !std::isnan(wetting->contactAngle(x))) {
+                    const openvdb::Vec3d n = wetting->normal(x, 0.5 * dx);
+                    tried = true;
+                    fitted = fittedCurvature(g, acc, c, params.fitRadius, dx, &k, &n, &kw);
+                }
+                if (fitted) out->setValue(c, std::clamp(float(kw), -kMax, kMax));
+                else out->setValueOff(c, 0.f);
+            }
+            if (params.fitRadius > 0 && read && !tried) fitted = fittedCurvature(g, acc, c, params.fitRadius, dx, &k);
+            if (params.fitRadius <= 0 || !read || !fitted) k = meanCurvatureSum(acc, c, dx);
             it.setValue(std::clamp(float(k), -kMax, kMax));
         }
     });
+    if (across) {
+        tools::pruneInactive(across->tree());
+        *acrossWalls = across;
+    }
     return kappa;
 }
 

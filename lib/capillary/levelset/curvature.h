@@ -52,6 +52,7 @@
 // not cover.
 #pragma once
 
+#include "capillary/geometry/solid_set.h"
 #include "capillary/grid/grid_geometry.h"
 
 #include <openvdb/openvdb.h>
@@ -66,7 +67,15 @@ struct CurvatureParams {
 
 // κ (1/m) on the cells within 2 voxels of the surface (active there, background 0).
 // Steps: smoothing of φf, the paraboloid fit (or central differences), clamp.
+// With `wetting` and `acrossWalls`, also κ⊥ (1/m) into *acrossWalls: at the cells within
+// 2 voxels of the surface whose centres lie within (−1, 3) voxels of a collider with a
+// contact angle, the fitted paraboloid's normal curvature in the direction across that
+// wall — the wall normal's part in the surface's tangent plane, the direction
+// perpendicular to the contact line — 0 where the surface is within ~6° of parallel to
+// the wall (a film). The ghost particles' shear reads it (levelset/fluid_sdf.h).
 openvdb::FloatGrid::Ptr computeCurvature(const GridGeometry& g, const openvdb::FloatGrid& phi,
-                                         const CurvatureParams& params);
+                                         const CurvatureParams& params,
+                                         const SolidSet* wetting = nullptr,
+                                         openvdb::FloatGrid::Ptr* acrossWalls = nullptr);
 
 }  // namespace capillary

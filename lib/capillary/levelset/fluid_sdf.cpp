@@ -2,6 +2,9 @@
 
 #include "capillary/levelset/sampled_gradient.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <openvdb/points/PointConversion.h>
 #include <openvdb/points/PointDataGrid.h>
 #include <openvdb/points/PointRasterizeSDF.h>
@@ -25,11 +28,17 @@ struct PositionList {
 // from `previous` (the last substep's φf) where its tangential gradient is clear.
 // False when x is not within `reach` of a collider with a contact angle.
 bool wettingGhost(const GridGeometry& g, const SolidSet& solids, const openvdb::FloatGrid* previous,
-                  const openvdb::Vec3d& x, double reach, openvdb::Vec3d* ghost) {
+                  const openvdb::FloatGrid* acrossWalls, double offset, const openvdb::Vec3d& x,
+                  double reach, openvdb::Vec3d* ghost) {
     const double phiS = solids.phi(x);
     if (phiS >= reach || phiS < 0) return false;
-    const double theta = solids.contactAngle(x);
+    double theta = solids.contactAngle(x);
     if (std::isnan(theta)) return false;
+    if (acrossWalls && offset > 0) {  // the cloud's angle for a surface at θ (header)
+        const double kd = std::clamp(acrossWalls->getConstUnsafeAccessor().getValue(g.cellOf(x)) * offset,
+                                     -0.5, 0.5);
+        theta = std::acos(std::clamp(std::cos(theta) / (1 - kd), -1.0, 1.0));
+    }
     const double dx = g.dx();
     const openvdb::Vec3d n = solids.normal(x, 0.5 * dx);
     *ghost = x - 2 * phiS * n;
@@ -66,7 +75,8 @@ openvdb::points::PointDataGrid::Ptr makePointDataGrid(const GridGeometry& g,
 
 openvdb::FloatGrid::Ptr buildFluidSdf(const GridGeometry& g, const Particles& particles,
                                       const FluidSdfParams& params, const SolidSet* wettable,
-                                      const openvdb::FloatGrid* previous) {
+                                      const openvdb::FloatGrid* previous,
+                                      const openvdb::FloatGrid* previousAcrossWalls) {
     using namespace openvdb;
     const double dx = g.dx();
     if (particles.size() == 0) {
@@ -100,7 +110,8 @@ openvdb::FloatGrid::Ptr buildFluidSdf(const GridGeometry& g, const Particles& pa
         const size_t n = mirrored.position.size();
         for (size_t i = 0; i < n; ++i) {
             openvdb::Vec3d ghost;
-            if (wettingGhost(g, *wettable, previous, openvdb::Vec3d(mirrored.position[i]), reach, &ghost))
+            if (wettingGhost(g, *wettable, previous, previousAcrossWalls, params.ghostOffsetVoxels * dx,
+                             openvdb::Vec3d(mirrored.position[i]), reach, &ghost))
                 mirrored.position.push_back(openvdb::Vec3f(ghost));
         }
     }

@@ -22,6 +22,19 @@
 // beyond it) and the rounded foot reads as a hydrophobic angle: measured, a θ = 90°
 // hemisphere (10 voxels per radius) receded to 130° within 5 ms. Colliders without a
 // contact angle are not mirrored (the talk's hydrophobic default).
+// The mirror-and-shear continues the particle *cloud* straight at the shear's angle, and
+// the averaged-sphere surface lies a distance δ outside the cloud. Flat, both meet the
+// wall at the same angle; curved, they do not: a circle whose centre is D from the wall
+// meets it at cos θ = D/R, the cloud's concentric circle at D/(R + δ) on a concave
+// surface. Sheared at θ itself, a 45° meniscus in a slot 10 cells across settled at 42.3°
+// and a 30° one at 22.3° (docs/validation.md). So the ghosts are sheared for θ_g with
+// cos θ_g = cos θ / (1 − κ⊥ δ), κ⊥ the surface's normal curvature across the wall
+// (positive convex; `previousAcrossWalls`, the last substep's fit, levelset/curvature.h),
+// κ⊥δ clamped to ±½; δ = fluid.contact_extrapolation.ghost_offset (voxels). δ is not
+// derived: for the default particle radius (1 voxel) the slot's 45° meniscus reads 47.1°
+// at δ = ½ and 45.5° at 0.3, the default (then 30° → 26.7°, 60° → 61.8°, the capillary
+// rise at 10 cells +0.9% of Jurin's height; docs/validation.md). A simplification: κ⊥ is
+// the previous substep's, read at the particle's cell (0 where the fit did not run).
 // The result is a level set (GRID_LEVEL_SET, negative inside, world units) whose narrow
 // band is `halfWidth` voxels on each side; farther inside, values are −background.
 #pragma once
@@ -38,12 +51,14 @@ struct FluidSdfParams {
     double radiusVoxels = 1.0;        // r / dx
     double searchRadiusVoxels = 2.0;  // R / dx
     int halfWidth = 3;                // narrow-band half width in voxels
+    double ghostOffsetVoxels = 0.3;   // δ / dx: the ghosts' shear for a curved surface (header)
 };
 
 openvdb::FloatGrid::Ptr buildFluidSdf(const GridGeometry& g, const Particles& particles,
                                       const FluidSdfParams& params,
                                       const SolidSet* wettable = nullptr,
-                                      const openvdb::FloatGrid* previous = nullptr);
+                                      const openvdb::FloatGrid* previous = nullptr,
+                                      const openvdb::FloatGrid* previousAcrossWalls = nullptr);
 
 // Points grid holding the particles' positions (and velocity as attribute "v" when
 // `withVelocity`), on the simulation transform: used for rasterization and output.

@@ -36,6 +36,7 @@ Simulation::Simulation(const Scene& scene)
     bandLayers_ = int(std::ceil(scene.solver.cfl)) + 3;
     sdfParams_.radiusVoxels = scene.solver.particleRadius;
     sdfParams_.searchRadiusVoxels = scene.solver.particleSearchRadius;
+    sdfParams_.ghostOffsetVoxels = scene.fluid.contactExtrapolation.ghostOffsetVoxels;
     // Mesh colliders exist on the grid only near fluid: build them around the bodies
     // before the bodies are seeded outside them, at t = 0 (the velocity over the first
     // thousandth of a frame).
@@ -128,7 +129,7 @@ void Simulation::advectParticles(double dt) {
 void Simulation::buildFluidSdf() {
     const bool wets = solids_.hasContactAngles();
     phi_ = capillary::buildFluidSdf(geometry_, particles_, sdfParams_, wets ? &solids_ : nullptr,
-                                    wets ? phi_.get() : nullptr);
+                                    wets ? phi_.get() : nullptr, wets ? kappaAcrossWalls_.get() : nullptr);
 }
 
 // 4. φf continued into the solids at their contact angles (skipped when none has one).
@@ -151,7 +152,10 @@ void Simulation::computeCurvature() {
     p.smoothingIterations = scene_.fluid.curvature.smoothingIterations;
     p.limit = scene_.fluid.curvature.limit;
     p.fitRadius = scene_.fluid.curvature.fitRadius;
-    kappa_ = capillary::computeCurvature(geometry_, *phiWetted_, p);
+    // κ⊥ for the ghosts' shear (fluid_sdf.h), where colliders wet and the shear corrects.
+    const bool across = solids_.hasContactAngles() && sdfParams_.ghostOffsetVoxels > 0;
+    kappa_ = capillary::computeCurvature(geometry_, *phiWetted_, p, across ? &solids_ : nullptr,
+                                         across ? &kappaAcrossWalls_ : nullptr);
 }
 
 // 6. Particle→grid transfer (faces no particle reaches filled from their neighbours),

@@ -119,6 +119,7 @@ private:
     openvdb::MaskGrid::Ptr band_;
     std::array<openvdb::FloatGrid::Ptr, 3> weights_;
     openvdb::FloatGrid::Ptr phi_, phiWetted_, kappa_, pressure_;
+    openvdb::FloatGrid::Ptr kappaAcrossWalls_;  // κ⊥ at wetting walls, for the next ghosts
     MacVelocity u_, uOld_, mass_;
     std::unique_ptr<FluidCellIndex> cells_;
     double time_ = 0, lastDt_ = 0;
