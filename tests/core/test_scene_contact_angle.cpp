@@ -13,11 +13,12 @@ TEST(SceneContactAngle, AbsentMeansNoExtrapolation) {
     EXPECT_EQ(s.fluid.contactExtrapolation.depthVoxels, 4.0);
     EXPECT_EQ(s.fluid.contactExtrapolation.smoothingIterations, 0);
     EXPECT_EQ(s.fluid.contactExtrapolation.smoothingBandVoxels, 2.0);
+    EXPECT_EQ(s.fluid.contactExtrapolation.ghostOffsetVoxels, 0.3);
 }
 
 TEST(SceneContactAngle, ReadsEveryShapeAndTheStageParameters) {
     const Scene s = loadSceneFromString(test::kDomain + R"(fluid:
-  contact_extrapolation: {depth: 3, smoothing_iterations: 1, smoothing_band: 1.5}
+  contact_extrapolation: {depth: 3, smoothing_iterations: 1, smoothing_band: 1.5, ghost_offset: 0}
 colliders:
   - box: {min: [0, 0, 0], max: [1, 0.2, 1], contact_angle: 45}
   - sphere: {center: [0.5, 0.5, 0.5], radius: 0.1, contact_angle: 0}
@@ -31,6 +32,7 @@ colliders:
     EXPECT_EQ(s.fluid.contactExtrapolation.depthVoxels, 3.0);
     EXPECT_EQ(s.fluid.contactExtrapolation.smoothingIterations, 1);
     EXPECT_EQ(s.fluid.contactExtrapolation.smoothingBandVoxels, 1.5);
+    EXPECT_EQ(s.fluid.contactExtrapolation.ghostOffsetVoxels, 0.0);
 }
 
 TEST(SceneContactAngle, RejectsAnglesOutsideZeroToHundredEighty) {
@@ -42,6 +44,8 @@ TEST(SceneContactAngle, RejectsAnglesOutsideZeroToHundredEighty) {
                        "test.yaml:3: colliders[0].box.contact_angle", "-5");
     EXPECT_SCENE_ERROR(test::kDomain + "fluid:\n  contact_extrapolation: {depth: 0}\n",
                        "test.yaml:3: fluid.contact_extrapolation.depth", "0");
+    EXPECT_SCENE_ERROR(test::kDomain + "fluid:\n  contact_extrapolation: {ghost_offset: -0.1}\n",
+                       "test.yaml:3: fluid.contact_extrapolation.ghost_offset", "-0.1");
 }
 
 
