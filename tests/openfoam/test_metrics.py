@@ -103,6 +103,32 @@ class Series(unittest.TestCase):
                 "openfoam": {"axisymmetric": True, "dx": 4e-5}}
         self.assertAlmostEqual(metrics.drop_metrics(snap, geom, "openfoam")["p2_amplitude"], 0.05, delta=1e-3)
 
+    def test_rise_above_a_closed_reservoirs_hydrostatic_level(self):
+        # A slot x in [0, 1] mm whose liquid stands to h = 10 mm above a reservoir whose
+        # pressure is hydrostatic about y0 = 2.7 mm (p = rho g (y0 - y)), its surface
+        # elsewhere raised by menisci: the height is read from y0, not from the surface
+        # or the column's base (2 mm), to the voxel fraction's rounding.
+        dx, rho, g, y0, h = 1e-4, 1000.0, 10.0, 2.7e-3, 10e-3
+        xs = (np.arange(-40, 50) + 0.5) * dx
+        ys = (np.arange(0, 160) + 0.5) * dx
+        X, Y = np.meshgrid(xs, ys, indexing="ij")
+        in_slot = (X > 0) & (X < 1e-3)
+        top = np.where(in_slot, y0 + h, 3.1e-3)              # reservoir surface above y0
+        frac = np.clip((top - Y) / dx + 0.5, 0.0, 1.0)
+        keep = frac > 0
+        centres = np.column_stack([X[keep], Y[keep], np.zeros(keep.sum())])
+        snap = readers.Snapshot(time=0.0, points=np.zeros((0, 3)), centres=centres,
+                                volumes=np.full(keep.sum(), dx * dx * 1e-3), fraction=frac[keep],
+                                pressure=rho * g * (y0 - Y[keep]))
+        geom = {"capillary": {"dx": dx, "column_min": [0, 2e-3, -5e-4], "column_max": [1e-3, 1, 5e-4],
+                              "reservoir_probe": [[-4e-3, 2e-4, -1], [-2e-3, 8e-4, 1]]}}
+        m = metrics.rise_metrics(snap, geom, "capillary", {"rho": rho, "g": g})
+        self.assertAlmostEqual(m["reservoir_level"], y0, delta=1e-9)
+        self.assertAlmostEqual(m["mean_height"], h, delta=0.5 * dx)
+        without = metrics.rise_metrics(snap, {"capillary": {k: v for k, v in geom["capillary"].items()
+                                                             if k != "reservoir_probe"}}, "capillary")
+        self.assertAlmostEqual(without["mean_height"], h + y0 - 2e-3, delta=0.5 * dx)
+
     def test_analytic(self):
         self.assertAlmostEqual(analytic.jurin_height(0.0707106, 45, 1000, 10, 1e-3), 0.01, delta=1e-6)
         cap = analytic.cap_from_volume(2 / 3 * math.pi * 1e-9, 90)       # hemisphere stays one

@@ -217,7 +217,8 @@ namespace {
 // cutting the exact SDF `phi`, in units of 1/R: {mean, least, largest, cells}.
 struct AcrossStats { double mean = 0, least = INFINITY, largest = -INFINITY; int n = 0; };
 
-AcrossStats curvatureAcrossTheWall(const GridGeometry& g, const openvdb::FloatGrid& phi, double R) {
+AcrossStats curvatureAcrossTheWall(const GridGeometry& g, const openvdb::FloatGrid& phi, double R,
+                                   const CurvatureParams& params = {}) {
     const double dx = g.dx();
     const std::string yaml = fmt::format(R"(
 domain: {{min: [{0}, {0}, {0}], max: [{1}, {1}, {1}], dx: {2}}}
@@ -228,7 +229,7 @@ colliders:
     const Scene scene = loadSceneFromString(yaml, "<curvature across a wall>");
     const SolidSet solids(scene.colliders, g);
     openvdb::FloatGrid::Ptr across;
-    computeCurvature(g, phi, {}, &solids, &across);
+    computeCurvature(g, phi, params, &solids, &across);
     AcrossStats s;
     if (!across) return s;
     for (auto it = across->cbeginValueOn(); it; ++it) {
@@ -242,23 +243,32 @@ colliders:
 }  // namespace
 
 TEST(Curvature, AcrossAWallIsTheNormalCurvaturePerpendicularToTheContactLine) {
+    // Exact shapes of radius R cut by a wetting wall: κ⊥ = 1/R across the contact line of
+    // a cylinder lying on the wall and of a sphere, 0 for a cylinder standing on it. From
+    // the paraboloid fit (the default) and from the central differences (fit_radius 0, and
+    // wherever the fit does not run): both are the ghosts' correction (fluid_sdf.h).
     const double dx = 1e-4, R = 8 * dx;
     const GridGeometry g = geometryAround(12 * dx, dx);
     struct Shape { const char* name; int axis; double expected; };
-    for (const Shape& shape : {Shape{"cylinder lying on the wall", 2, 1.0},
-                               Shape{"sphere cut by the wall", -1, 1.0},
-                               Shape{"cylinder standing on the wall", 1, 0.0}}) {
-        const auto phi = exactSdf(g, R, shape.axis, openvdb::Vec3d(0.3 * dx, 0.1 * dx, 0));
-        const AcrossStats s = curvatureAcrossTheWall(g, *phi, R);
-        std::printf("%s, R = 8 dx: kappa_perp R mean %.4f (exact %.0f), range [%.4f, %.4f] over %d cells\n",
-                    shape.name, s.mean, shape.expected, s.least, s.largest, s.n);
-        ASSERT_GT(s.n, 50) << shape.name;
-        if (shape.expected == 0) {
-            EXPECT_LT(std::max(-s.least, s.largest), 0.05) << shape.name;
-        } else {
-            EXPECT_NEAR(s.mean, shape.expected, 0.02) << shape.name;
-            EXPECT_GT(s.least, shape.expected - 0.12) << shape.name;
-            EXPECT_LT(s.largest, shape.expected + 0.12) << shape.name;
+    for (const int fitRadius : {2, 0}) {
+        CurvatureParams params;
+        params.fitRadius = fitRadius;
+        for (const Shape& shape : {Shape{"cylinder lying on the wall", 2, 1.0},
+                                   Shape{"sphere cut by the wall", -1, 1.0},
+                                   Shape{"cylinder standing on the wall", 1, 0.0}}) {
+            const auto phi = exactSdf(g, R, shape.axis, openvdb::Vec3d(0.3 * dx, 0.1 * dx, 0));
+            const AcrossStats s = curvatureAcrossTheWall(g, *phi, R, params);
+            std::printf("%s, R = 8 dx, fit radius %d: kappa_perp R mean %.4f (exact %.0f), "
+                        "range [%.4f, %.4f] over %d cells\n",
+                        shape.name, fitRadius, s.mean, shape.expected, s.least, s.largest, s.n);
+            ASSERT_GT(s.n, 50) << shape.name;
+            if (shape.expected == 0) {
+                EXPECT_LT(std::max(-s.least, s.largest), 0.05) << shape.name << ", fit radius " << fitRadius;
+            } else {
+                EXPECT_NEAR(s.mean, shape.expected, 0.02) << shape.name << ", fit radius " << fitRadius;
+                EXPECT_GT(s.least, shape.expected - 0.12) << shape.name << ", fit radius " << fitRadius;
+                EXPECT_LT(s.largest, shape.expected + 0.12) << shape.name << ", fit radius " << fitRadius;
+            }
         }
     }
 }

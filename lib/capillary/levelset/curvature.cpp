@@ -18,8 +18,15 @@ namespace {
 // of φ/dx in double precision (OpenVDB's ISMeanCurvature works in the grid's float type
 // and gives up on |∇φ|² below float tolerance, which world-unit SDFs at sub-millimetre
 // voxels are). Returns 0 where the gradient vanishes.
+// With `wallNormal`, also the normal curvature across that wall into *acrossWall, same
+// sign (positive convex): k = eᵀ(∇∇φ)e / |∇φ| of the level set through c (e the wall
+// normal's part in the plane normal to ∇φ; 0 where that part is under 0.1, a surface
+// nearly parallel to the wall), carried to the surface φ = 0 as k / (1 − φ k) — exact
+// along a principal direction, the offset surfaces' curvatures being 1/(1/k − φ); so it
+// is, as the fit's, the curvature at the surface point nearest c.
 double meanCurvatureSum(const openvdb::FloatGrid::ConstAccessor& acc, const openvdb::Coord& c,
-                        double dx) {
+                        double dx, const openvdb::Vec3d* wallNormal = nullptr,
+                        double* acrossWall = nullptr) {
     auto f = [&](int i, int j, int k) {
         return double(acc.getValue(c.offsetBy(i, j, k))) / dx;
     };
@@ -34,11 +41,24 @@ double meanCurvatureSum(const openvdb::FloatGrid::ConstAccessor& acc, const open
     const double fxz = 0.25 * (f(1, 0, 1) - f(1, 0, -1) - f(-1, 0, 1) + f(-1, 0, -1));
     const double fyz = 0.25 * (f(0, 1, 1) - f(0, 1, -1) - f(0, -1, 1) + f(0, -1, -1));
     const double g2 = fx * fx + fy * fy + fz * fz;
+    if (acrossWall) *acrossWall = 0;
     if (g2 < 1e-12) return 0.0;
+    const double gl = std::sqrt(g2);
+    if (wallNormal && acrossWall) {
+        const openvdb::Vec3d n(fx / gl, fy / gl, fz / gl);
+        openvdb::Vec3d e = *wallNormal - wallNormal->dot(n) * n;
+        if (e.length() >= 0.1) {
+            e.normalize();
+            const double k = (fxx * e[0] * e[0] + fyy * e[1] * e[1] + fzz * e[2] * e[2] +
+                              2 * (fxy * e[0] * e[1] + fxz * e[0] * e[2] + fyz * e[1] * e[2])) /
+                             gl;  // per voxel
+            *acrossWall = k / std::max(1 - f0 / gl * k, 0.25) / dx;
+        }
+    }
     const double num = fxx * (fy * fy + fz * fz) + fyy * (fx * fx + fz * fz) +
                        fzz * (fx * fx + fy * fy) -
                        2 * (fx * fy * fxy + fx * fz * fxz + fy * fz * fyz);
-    return num / (g2 * std::sqrt(g2)) / dx;
+    return num / (g2 * gl) / dx;
 }
 
 // An interface crossing in the fit's frame (u, v in voxels) and its weight.
@@ -166,8 +186,12 @@ openvdb::FloatGrid::Ptr computeCurvature(const GridGeometry& g, const openvdb::F
     kappa->tree().voxelizeActiveTiles();
     const float near = float(2 * dx);
     const float kMax = float(params.limit / dx);
+    // κ⊥ at the cells whose centres lie within (−1, reach + 1) voxels of a wetting wall:
+    // the cells of the particles that have ghosts (φs ∈ [0, reach), the centre within
+    // √3/2 voxel of the particle).
+    const double wallReach = (params.wallReachVoxels + 1) * dx;
     FloatGrid::Ptr across;
-    if (wetting && acrossWalls && params.fitRadius > 0) {
+    if (wetting && acrossWalls) {
         across = FloatGrid::create(0.f);
         across->setTransform(g.transform());
         across->setName("curvature_across_walls");
@@ -187,25 +211,32 @@ openvdb::FloatGrid::Ptr computeCurvature(const GridGeometry& g, const openvdb::F
             }
             // The fit where the pressure reads κ: the cells on either side of a crossing,
             // all within a voxel of the surface; the differences beyond (kept for the
-            // output's curvature grid and the clamp's reach). Beside a wetting wall the same
-            // fit also gives κ across it, for the ghosts (fluid_sdf.h), out to 2 voxels.
+            // output's curvature grid and the clamp's reach). Beside a wetting wall, out to
+            // 2 voxels from the surface, the same fit (or, where it does not run, the same
+            // differences) also gives κ across the wall, for the ghosts (fluid_sdf.h).
             const bool read = std::abs(acc.getValue(c)) < float(dx);
-            double k = 0;
-            bool fitted = false, tried = false;
+            std::optional<openvdb::Vec3d> wallNormal;
             if (out) {
                 const openvdb::Vec3d x = g.cellCenter(c);
                 const double ps = wetting->phi(x);
-                double kw = 0;
-                if (ps > -dx && ps < 3 * dx && !std::isnan(wetting->contactAngle(x))) {
-                    const openvdb::Vec3d n = wetting->normal(x, 0.5 * dx);
-                    tried = true;
-                    fitted = fittedCurvature(g, acc, c, params.fitRadius, dx, &k, &n, &kw);
-                }
-                if (fitted) out->setValue(c, std::clamp(float(kw), -kMax, kMax));
-                else out->setValueOff(c, 0.f);
+                if (g.insideDomain(c) && ps > -dx && ps < wallReach &&
+                    !std::isnan(wetting->contactAngle(x)))
+                    wallNormal = wetting->normal(x, 0.5 * dx);
             }
-            if (params.fitRadius > 0 && read && !tried) fitted = fittedCurvature(g, acc, c, params.fitRadius, dx, &k);
-            if (params.fitRadius <= 0 || !read || !fitted) k = meanCurvatureSum(acc, c, dx);
+            const bool fit = params.fitRadius > 0 && (read || wallNormal);
+            double k = 0, kw = 0;
+            const openvdb::Vec3d* n = wallNormal ? &*wallNormal : nullptr;
+            const bool fitted = fit && fittedCurvature(g, acc, c, params.fitRadius, dx, &k, n, &kw);
+            // The differences' κ⊥ only within 1.5 voxels of the surface: farther out their
+            // diagonal neighbours lie beyond φf's band of 3 voxels (its clamped values).
+            const bool differencesAcross = !fitted && std::abs(acc.getValue(c)) < float(1.5 * dx);
+            if (!fitted || !read) {
+                double kd = 0;
+                k = meanCurvatureSum(acc, c, dx, differencesAcross ? n : nullptr, &kd);
+                if (differencesAcross) kw = kd;
+            }
+            if (wallNormal && (fitted || differencesAcross)) out->setValue(c, std::clamp(float(kw), -kMax, kMax));
+            else if (out) out->setValueOff(c, 0.f);
             it.setValue(std::clamp(float(k), -kMax, kMax));
         }
     });

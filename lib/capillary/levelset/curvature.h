@@ -63,16 +63,21 @@ struct CurvatureParams {
     int smoothingIterations = 0;
     double limit = 2.0;  // |κ| ≤ limit / dx
     int fitRadius = 2;  // voxels; 0 = central differences only
+    double wallReachVoxels = 2.0;  // the ghosts' reach, R / dx (fluid_sdf.h): where κ⊥ is given
 };
 
 // κ (1/m) on the cells within 2 voxels of the surface (active there, background 0).
 // Steps: smoothing of φf, the paraboloid fit (or central differences), clamp.
-// With `wetting` and `acrossWalls`, also κ⊥ (1/m) into *acrossWalls: at the cells within
-// 2 voxels of the surface whose centres lie within (−1, 3) voxels of a collider with a
-// contact angle, the fitted paraboloid's normal curvature in the direction across that
-// wall — the wall normal's part in the surface's tangent plane, the direction
-// perpendicular to the contact line — 0 where the surface is within ~6° of parallel to
-// the wall (a film). The ghost particles' shear reads it (levelset/fluid_sdf.h).
+// With `wetting` and `acrossWalls`, also κ⊥ (1/m) into *acrossWalls: at the domain's cells
+// within 2 voxels of the surface whose centres lie within (−1, wallReachVoxels + 1) voxels of a
+// collider with a contact angle (the cells of every particle that gets a ghost), the
+// surface's normal curvature in the direction across that wall — the wall normal's part
+// in the surface's tangent plane, the direction perpendicular to the contact line — 0
+// where the surface is within ~6° of parallel to the wall (a film). From the fitted
+// paraboloid, or where the fit does not run (fitRadius 0, or too few crossings) from the
+// central differences, carried to the surface, at the cells within 1.5 voxels of it
+// (farther, their stencil leaves φf's band). The ghost particles' shear reads it
+// (levelset/fluid_sdf.h; 0 at the cells where it is not given).
 openvdb::FloatGrid::Ptr computeCurvature(const GridGeometry& g, const openvdb::FloatGrid& phi,
                                          const CurvatureParams& params,
                                          const SolidSet* wetting = nullptr,

@@ -23,6 +23,14 @@ struct PositionList {
     void getPos(size_t n, openvdb::Vec3R& xyz) const { xyz = p[n]; }
 };
 
+// x reflected across the domain walls it lies beyond: where a mirror image across them
+// (buildFluidSdf) came from.
+openvdb::Vec3d reflectedIntoDomain(const GridGeometry& g, openvdb::Vec3d x) {
+    const openvdb::Vec3d lo = g.min(), hi = g.min() + g.dx() * g.cells().asVec3d();
+    for (int a = 0; a < 3; ++a) x[a] = x[a] < lo[a] ? 2 * lo[a] - x[a] : (x[a] > hi[a] ? 2 * hi[a] - x[a] : x[a]);
+    return x;
+}
+
 // The ghost image of a particle at x beyond the wetting collider nearest it (header):
 // mirrored, and sheared by 2 φs cot θ along the wall towards the dry side, the direction
 // from `previous` (the last substep's φf) where its tangential gradient is clear.
@@ -35,8 +43,9 @@ bool wettingGhost(const GridGeometry& g, const SolidSet& solids, const openvdb::
     double theta = solids.contactAngle(x);
     if (std::isnan(theta)) return false;
     if (acrossWalls && offset > 0) {  // the cloud's angle for a surface at θ (header)
-        const double kd = std::clamp(acrossWalls->getConstUnsafeAccessor().getValue(g.cellOf(x)) * offset,
-                                     -0.5, 0.5);
+        // κ⊥ is given in the domain; an image beyond a domain wall reads its particle's.
+        const openvdb::Coord c = g.cellOf(reflectedIntoDomain(g, x));
+        const double kd = std::clamp(acrossWalls->getConstUnsafeAccessor().getValue(c) * offset, -0.5, 0.5);
         theta = std::acos(std::clamp(std::cos(theta) / (1 - kd), -1.0, 1.0));
     }
     const double dx = g.dx();

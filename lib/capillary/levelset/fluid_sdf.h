@@ -34,8 +34,8 @@
 // derived: for the default particle radius (1 voxel) the slot's 45° meniscus reads 47.1°
 // at δ = ½ and 45.5° at 0.3, the default (then 30° → 26.7°, 60° → 61.8°, the capillary
 // rise at 10 cells +0.9% of Jurin's height; docs/validation.md). A simplification: κ⊥ is
-// the previous substep's, read at the particle's cell (0 where the fit did not run;
-// fluid.curvature.fit_radius 0 turns the correction off).
+// the previous substep's, read at the particle's cell (the paraboloid fit's, or the
+// central differences' where the fit does not run).
 // The result is a level set (GRID_LEVEL_SET, negative inside, world units) whose narrow
 // band is `halfWidth` voxels on each side; farther inside, values are −background.
 #pragma once

@@ -152,6 +152,7 @@ void Simulation::computeCurvature() {
     p.smoothingIterations = scene_.fluid.curvature.smoothingIterations;
     p.limit = scene_.fluid.curvature.limit;
     p.fitRadius = scene_.fluid.curvature.fitRadius;
+    p.wallReachVoxels = sdfParams_.searchRadiusVoxels;
     // κ⊥ for the ghosts' shear (fluid_sdf.h), where colliders wet and the shear corrects.
     const bool across = solids_.hasContactAngles() && sdfParams_.ghostOffsetVoxels > 0;
     kappa_ = capillary::computeCurvature(geometry_, *phiWetted_, p, across ? &solids_ : nullptr,

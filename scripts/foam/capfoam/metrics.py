@@ -29,7 +29,9 @@ The interface becomes a profile r(h).
 4. Laplace pressure dp = <p> over cells with f > 0.999 within R_eq/2 of the centroid
    minus <p> over cells with f < 0.001 farther than 1.5 R_eq (0 when there are none: a
    free-surface solver's air is at p = 0); R_eq from V.
-5. Rise in a slot: mean column height above the column's base y0 (the reservoir's level)
+5. Rise in a slot: mean column height above the reservoir's level y0 (the column's base,
+   OpenFOAM's inlet; for a closed reservoir the level of zero hydrostatic pressure,
+   reservoir_level)
        h_mean = sum_{cells in column, y > y0} f_i V_i / A      (A the column's cross-section);
    Jurin's law predicts h_mean exactly in 2-D.  Meniscus heights are above y0 too.
 6. Period of a signal s(t): the zero crossings of s - mean(s) (linear interpolation);
@@ -169,15 +171,41 @@ def laplace_pressure(snap, centroid, volume):
     return float(snap.pressure[inside].mean() - p_out)
 
 
-def rise_metrics(snap, geom, side):
-    """Step 5, plus the meniscus's centre and wall heights and the near-wall angle."""
+def reservoir_level(snap, g, physics):
+    """y0 of step 5: the level at which the liquid's pressure is zero.  OpenFOAM's slot
+    has it by its inlet's boundary condition (p_rgh = 0 at y = column_min's y); a closed
+    reservoir (capillary's) has it where its hydrostatic pressure extrapolates to zero,
+    y0 = <y + p / (rho g)> over the liquid cells (f > 0.999) in geometry's
+    "reservoir_probe" box [min, max] — its far-field flat level, whatever its menisci.
+    None where there is no probe."""
+    probe = g.get("reservoir_probe")
+    if probe is None:
+        return None
+    if snap.pressure is None:
+        raise ValueError("reservoir_probe needs the frames' pressure grid")
+    lo, hi = (np.asarray(v, dtype=float) for v in probe)
+    sel = np.all((snap.centres >= lo) & (snap.centres <= hi), axis=1) & (snap.fraction > 0.999)
+    if not sel.any():
+        return math.nan
+    rho_g = physics["rho"] * physics["g"]
+    return float(np.mean(snap.centres[sel, 1] + snap.pressure[sel] / rho_g))
+
+
+def rise_metrics(snap, geom, side, physics=None):
+    """Step 5, plus the meniscus's centre and wall heights and the near-wall angle.  With
+    a reservoir probe (reservoir_level) the column, from column_min's y up, is full of
+    liquid below y0: h_mean = (its liquid volume) / A - (y0 - column_min's y)."""
     g = {**geom, **geom.get(side, {})}
     lo = np.asarray(g["column_min"], dtype=float)
     hi = np.asarray(g["column_max"], dtype=float)
+    level = reservoir_level(snap, g, physics or {})
+    y0 = lo[1] if level is None else level
     inside = np.all((snap.centres >= lo) & (snap.centres <= hi), axis=1)
     area = (hi[0] - lo[0]) * (hi[2] - lo[2])
     out = dict(time=snap.time,
-               mean_height=float((snap.fraction * snap.volumes)[inside].sum() / area))
+               mean_height=float((snap.fraction * snap.volumes)[inside].sum() / area - (y0 - lo[1])))
+    if level is not None:
+        out["reservoir_level"] = level
     x0, x1 = lo[0], hi[0]
     P = snap.points
     P = P[(P[:, 0] >= x0) & (P[:, 0] <= x1) & (P[:, 1] >= lo[1])] if P.size else P
@@ -185,9 +213,9 @@ def rise_metrics(snap, geom, side):
         dx = g["dx"]
         wall_dist = np.minimum(P[:, 0] - x0, x1 - P[:, 0])
         centre = wall_dist >= (x1 - x0) / 2 - dx
-        out["meniscus_centre_height"] = float(P[centre, 1].mean() - lo[1]) if centre.any() else math.nan
+        out["meniscus_centre_height"] = float(P[centre, 1].mean() - y0) if centre.any() else math.nan
         at_wall = wall_dist <= 0.5 * dx
-        out["contact_line_height"] = float(P[at_wall, 1].mean() - lo[1]) if at_wall.any() else math.nan
+        out["contact_line_height"] = float(P[at_wall, 1].mean() - y0) if at_wall.any() else math.nan
         # the plates as walls: h = distance from the plate, r = y (liquid below)
         out["theta_wall"], _ = near_wall_angle(P[:, 1], wall_dist, g.get("near_wall_band") or 3.0 * dx)
     if snap.speed is not None:
@@ -233,11 +261,11 @@ def period_fit(t, s, skip=0.0, n_omega=4000):
     return 2 * math.pi / best
 
 
-def snapshot_metrics(kind, snap, geom, side):
-    return rise_metrics(snap, geom, side) if kind == "rise" else drop_metrics(snap, geom, side)
+def snapshot_metrics(kind, snap, geom, side, physics=None):
+    return rise_metrics(snap, geom, side, physics) if kind == "rise" else drop_metrics(snap, geom, side)
 
 
-def shape_profile(kind, snap, geom, side, max_points=3000):
+def shape_profile(kind, snap, geom, side, max_points=3000, physics=None):
     """The interface as 2-D points for shape plots: (r, h) of a drop (as steps 1-2 see it;
     on an inclined plate the slice through the axis along the slope, downhill positive),
     (x, y - y0) of a meniscus."""
@@ -247,7 +275,8 @@ def shape_profile(kind, snap, geom, side, max_points=3000):
         hi = np.asarray(g["column_max"], dtype=float)
         P = snap.points
         P = P[(P[:, 0] >= lo[0]) & (P[:, 0] <= hi[0]) & (P[:, 1] >= lo[1])]
-        u, v = P[:, 0] - lo[0], P[:, 1] - lo[1]
+        level = reservoir_level(snap, g, physics or {})
+        u, v = P[:, 0] - lo[0], P[:, 1] - (lo[1] if level is None else level)
     else:
         n = _unit(g["wall_normal"])
         p0 = np.asarray(g["wall_point"], dtype=float)

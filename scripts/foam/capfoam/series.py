@@ -27,9 +27,9 @@ class Series(list):
 
 
 def _series(case, snaps, side):
-    rows = Series(metrics.snapshot_metrics(case.kind, s, case.geometry, side) for s in snaps)
+    rows = Series(metrics.snapshot_metrics(case.kind, s, case.geometry, side, case.physics) for s in snaps)
     if snaps:
-        u, v = metrics.shape_profile(case.kind, snaps[-1], case.geometry, side)
+        u, v = metrics.shape_profile(case.kind, snaps[-1], case.geometry, side, physics=case.physics)
         rows.profile = {"time": snaps[-1].time, "u": u, "v": v}
     return rows
 
