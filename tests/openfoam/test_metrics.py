@@ -129,6 +129,30 @@ class Series(unittest.TestCase):
                                                              if k != "reservoir_probe"}}, "capillary")
         self.assertAlmostEqual(without["mean_height"], h + y0 - 2e-3, delta=0.5 * dx)
 
+    def test_half_slot_meniscus(self):
+        # A 45 deg meniscus in half a slot 1 mm wide (the plane midway at x = 0, the plate
+        # at x = 0.5 mm): a circular arc of radius R = a / cos 45 deg whose foot stands
+        # R (1 - sin 45 deg) above its centre.
+        a, theta, yc = 0.5e-3, math.radians(45), 9.0e-3
+        R = a / math.cos(theta)
+        x = np.linspace(0, a, 400)
+        y = yc + R - np.sqrt(R * R - x * x)
+        pts = np.column_stack([x, y, np.full_like(x, 2e-4)])
+        snap = readers.Snapshot(time=0.0, points=pts, centres=np.zeros((1, 3)), volumes=np.zeros(1),
+                                fraction=np.zeros(1))
+        geom = {"capillary": {"dx": 1e-4, "column_min": [0, 1.5e-3, 0], "column_max": [a, 1, 4e-4],
+                              "symmetry_at_column_min_x": True}}
+        m = metrics.rise_metrics(snap, geom, "capillary")
+        self.assertAlmostEqual(m["meniscus_centre_height"], yc - 1.5e-3, delta=0.01e-3)
+        # both heights are means over a band: the contact line's over the half voxel at
+        # the plate (slope cot theta there), the centre's over the voxel at the plane
+        dx = 1e-4
+        rise = R * (1 - math.sin(theta)) - 0.25 * dx / math.tan(theta) - dx * dx / (6 * R)
+        self.assertAlmostEqual(m["contact_line_height"] - m["meniscus_centre_height"], rise, delta=0.005e-3)
+        # The near-wall angle's quadratic over 3 voxels of an arc of 7 reads 47.1 deg: the
+        # metric's own bias at this curvature, the same on both sides.
+        self.assertAlmostEqual(m["theta_wall"], 45.0, delta=2.5)
+
     def test_analytic(self):
         self.assertAlmostEqual(analytic.jurin_height(0.0707106, 45, 1000, 10, 1e-3), 0.01, delta=1e-6)
         cap = analytic.cap_from_volume(2 / 3 * math.pi * 1e-9, 90)       # hemisphere stays one

@@ -229,13 +229,13 @@ openvdb::FloatGrid::Ptr computeCurvature(const GridGeometry& g, const openvdb::F
             const bool fitted = fit && fittedCurvature(g, acc, c, params.fitRadius, dx, &k, n, &kw);
             // The differences' κ⊥ only within 1.5 voxels of the surface: farther out their
             // diagonal neighbours lie beyond φf's band of 3 voxels (its clamped values).
-            const bool differencesAcross = !fitted && std::abs(acc.getValue(c)) < float(1.5 * dx);
+            const bool differencesAcross = n && !fitted && std::abs(acc.getValue(c)) < float(1.5 * dx);
             if (!fitted || !read) {
                 double kd = 0;
                 k = meanCurvatureSum(acc, c, dx, differencesAcross ? n : nullptr, &kd);
                 if (differencesAcross) kw = kd;
             }
-            if (wallNormal && (fitted || differencesAcross)) out->setValue(c, std::clamp(float(kw), -kMax, kMax));
+            if (n && (fitted || differencesAcross)) out->setValue(c, std::clamp(float(kw), -kMax, kMax));
             else if (out) out->setValueOff(c, 0.f);
             it.setValue(std::clamp(float(k), -kMax, kMax));
         }

@@ -192,7 +192,9 @@ def reservoir_level(snap, g, physics):
 
 
 def rise_metrics(snap, geom, side, physics=None):
-    """Step 5, plus the meniscus's centre and wall heights and the near-wall angle.  With
+    """Step 5, plus the meniscus's centre and wall heights and the near-wall angle; the
+    column's x range spans the slot between two plates, or with geometry's
+    "symmetry_at_column_min_x" half of it, from the plane midway to the plate.  With
     a reservoir probe (reservoir_level) the column, from column_min's y up, is full of
     liquid below y0: h_mean = (its liquid volume) / A - (y0 - column_min's y)."""
     g = {**geom, **geom.get(side, {})}
@@ -211,8 +213,12 @@ def rise_metrics(snap, geom, side, physics=None):
     P = P[(P[:, 0] >= x0) & (P[:, 0] <= x1) & (P[:, 1] >= lo[1])] if P.size else P
     if P.size:
         dx = g["dx"]
-        wall_dist = np.minimum(P[:, 0] - x0, x1 - P[:, 0])
-        centre = wall_dist >= (x1 - x0) / 2 - dx
+        if g.get("symmetry_at_column_min_x"):   # half a slot: x0 is the plane midway
+            wall_dist = x1 - P[:, 0]
+            centre = wall_dist >= (x1 - x0) - dx
+        else:
+            wall_dist = np.minimum(P[:, 0] - x0, x1 - P[:, 0])
+            centre = wall_dist >= (x1 - x0) / 2 - dx
         out["meniscus_centre_height"] = float(P[centre, 1].mean() - y0) if centre.any() else math.nan
         at_wall = wall_dist <= 0.5 * dx
         out["contact_line_height"] = float(P[at_wall, 1].mean() - y0) if at_wall.any() else math.nan

@@ -20,12 +20,14 @@ import numpy as np
 TABLE = {
     "rise": [
         ("mean column height", "mm", 1e3, ("final", "mean_height"), "mean_height"),
+        ("mean column height, late mean", "mm", 1e3, ("late", "mean_height"), "mean_height"),
         ("highest mean height (overshoot)", "mm", 1e3, ("summary", "max_mean_height"), None),
         ("time of the highest", "s", 1, ("summary", "time_of_max"), None),
         ("time to stay within 1 % of final", "s", 1, ("summary", "time_within_1pct"), None),
         ("meniscus centre height", "mm", 1e3, ("final", "meniscus_centre_height"), None),
         ("contact-line height", "mm", 1e3, ("final", "contact_line_height"), None),
         ("near-wall angle", "deg", 1, ("final", "theta_wall"), None),
+        ("reservoir level (zero hydrostatic pressure), closed reservoir", "mm", 1e3, ("final", "reservoir_level"), None),
         ("largest speed, final", "m/s", 1, ("final", "max_speed"), None),
     ],
     "drop": [

@@ -9,7 +9,7 @@ The summary takes the last sample of each metric ("final"), the extrema that mat
 within 1 % of its final value, the oscillation period (metrics.period of the
 l = 2 amplitude p2_amplitude) and the sliding speed (slope of a line fitted to the downhill centroid position
 over the last fifth of the run) and acceleration (a parabola over the second half); for drops also the time mean over whole periods of the
-height's oscillation in the second half (a drop that still rocks about its equilibrium:
+height's oscillation in the second half, for a rise of the mean column height's (a drop or column that still rocks about its equilibrium:
 "mean_last_quarter" names it for the table; from_time/to_time say which span).
 """
 import json
@@ -83,6 +83,14 @@ def summarise(case, series):
         # first time after which it stays within 1 % of the total rise of the final value
         stay = [i for i in close if np.all(np.abs(h[i:] - final) <= 0.01 * abs(final - h[0]) + 1e-12)]
         out["time_within_1pct"] = float(t[stay[0]]) if stay else math.nan
+        # a column that still rocks about its height: the time mean over whole periods of
+        # its oscillation in the second half, as a drop's
+        keys = [k for k in ("mean_height", "meniscus_centre_height", "contact_line_height", "theta_wall",
+                            "reservoir_level") if k in series[-1]]
+        t0, t1 = whole_periods(t, h)
+        late = (t >= t0) & (t <= t1)
+        out["mean_last_quarter"] = {k: _time_mean(t[late], column(series, k)[late]) for k in keys}
+        out["mean_last_quarter"].update(from_time=float(t0), to_time=float(t1))
     if "max_speed" in series[-1]:
         s = column(series, "max_speed")
         out["max_speed_overall"] = float(np.nanmax(s[1:])) if s.size > 1 else float(s[0])
