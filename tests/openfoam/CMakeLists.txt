@@ -44,6 +44,13 @@ add_test(NAME openfoam_compare_smoke
 set_tests_properties(openfoam_compare_smoke PROPERTIES LABELS openfoam TIMEOUT 120
   ENVIRONMENT "${capfoam_env}" FIXTURES_REQUIRED openfoam_static-drop_smoke_run)
 
+# The same on capillary-rise: one frame of this solver (~210 substeps), whose pressure
+# gives the closed reservoir's level (case.json reservoir_probe; checked hydrostatic).
+add_test(NAME openfoam_compare_smoke_rise
+  COMMAND ${CAPFOAM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_smoke.py capillary-rise --work ${capfoam_work}/smoke)
+set_tests_properties(openfoam_compare_smoke_rise PROPERTIES LABELS openfoam TIMEOUT 600
+  ENVIRONMENT "${capfoam_env}" FIXTURES_REQUIRED openfoam_capillary-rise_smoke_run)
+
 # decomposePar + mpiexec -np 2 + reconstructPar on one case.
 add_test(NAME openfoam_capillary-rise_smoke_np2
   COMMAND ${CAPFOAM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/smoke_case.py capillary-rise --np 2 --work ${capfoam_work}/smoke-np2)

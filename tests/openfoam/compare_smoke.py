@@ -59,6 +59,36 @@ def main():
     if not ok:
         print("FAIL: the report lacks the case's table, its plots or the missing-side note", file=sys.stderr)
         return 1
+    return check_reservoir_level(args.case, args.work) if cap.returncode == 0 else 0
+
+
+def check_reservoir_level(name, work):
+    """A case with a reservoir probe (capillary-rise): the level is read from this solver's
+    pressure, so the last frame must carry it and it must be hydrostatic in the probe —
+    its vertical gradient within 10 % of -rho g (0.01 s in, the column still rising)."""
+    sys.path.insert(0, str(ROOT / "scripts" / "foam"))
+    import numpy as np
+    from capfoam import readers
+    from capfoam.cases import Case
+    case = Case(name)
+    geom = {**case.geometry, **case.geometry.get("capillary", {})}
+    if "reservoir_probe" not in geom:
+        return 0
+    out = case.work_dir(work) / "capillary"
+    last = readers.capillary_frames(out)[-1][1]
+    snap = readers.read_vdb(last, 0.0)
+    if snap.pressure is None:
+        print(f"FAIL: {last} has no pressure grid", file=sys.stderr)
+        return 1
+    lo, hi = (np.asarray(v, dtype=float) for v in geom["reservoir_probe"])
+    sel = np.all((snap.centres >= lo) & (snap.centres <= hi), axis=1) & (snap.fraction > 0.999)
+    slope = np.polyfit(snap.centres[sel, 1], snap.pressure[sel], 1)[0]
+    rho_g = case.physics["rho"] * case.physics["g"]
+    level = json.loads((out / "metrics.json").read_text())["series"][-1].get("reservoir_level")
+    print(f"reservoir probe: dp/dy = {slope:.1f} Pa/m (-rho g = {-rho_g:.0f}); level {level * 1e3:.3f} mm")
+    if not abs(slope / -rho_g - 1) < 0.1:
+        print("FAIL: the reservoir's pressure is not hydrostatic", file=sys.stderr)
+        return 1
     return 0
 
 
