@@ -23,29 +23,22 @@ struct PositionList {
     void getPos(size_t n, openvdb::Vec3R& xyz) const { xyz = p[n]; }
 };
 
-// x reflected across the domain walls it lies beyond: where a mirror image across them
-// (buildFluidSdf) came from.
-openvdb::Vec3d reflectedIntoDomain(const GridGeometry& g, openvdb::Vec3d x) {
-    const openvdb::Vec3d lo = g.min(), hi = g.min() + g.dx() * g.cells().asVec3d();
-    for (int a = 0; a < 3; ++a) x[a] = x[a] < lo[a] ? 2 * lo[a] - x[a] : (x[a] > hi[a] ? 2 * hi[a] - x[a] : x[a]);
-    return x;
-}
-
 // The ghost image of a particle at x beyond the wetting collider nearest it (header):
 // mirrored, and sheared by 2 φs cot θ along the wall towards the dry side, the direction
-// from `previous` (the last substep's φf) where its tangential gradient is clear.
+// from `previous` (the last substep's φf) where its tangential gradient is clear; κ⊥ is
+// read at `source`, the particle x is (or, for an image across a domain wall, came from:
+// κ⊥ is given in the domain, and the reflection keeps it).
 // False when x is not within `reach` of a collider with a contact angle.
 bool wettingGhost(const GridGeometry& g, const SolidSet& solids, const openvdb::FloatGrid* previous,
                   const openvdb::FloatGrid* acrossWalls, double offset, const openvdb::Vec3d& x,
-                  double reach, openvdb::Vec3d* ghost) {
+                  const openvdb::Vec3d& source, double reach, openvdb::Vec3d* ghost) {
     const double phiS = solids.phi(x);
     if (phiS >= reach || phiS < 0) return false;
     double theta = solids.contactAngle(x);
     if (std::isnan(theta)) return false;
     if (acrossWalls && offset > 0) {  // the cloud's angle for a surface at θ (header)
-        // κ⊥ is given in the domain; an image beyond a domain wall reads its particle's.
-        const openvdb::Coord c = g.cellOf(reflectedIntoDomain(g, x));
-        const double kd = std::clamp(acrossWalls->getConstUnsafeAccessor().getValue(c) * offset, -0.5, 0.5);
+        const double kd = std::clamp(acrossWalls->getConstUnsafeAccessor().getValue(g.cellOf(source)) * offset,
+                                     -0.5, 0.5);
         theta = std::acos(std::clamp(std::cos(theta) / (1 - kd), -1.0, 1.0));
     }
     const double dx = g.dx();
@@ -96,9 +89,12 @@ openvdb::FloatGrid::Ptr buildFluidSdf(const GridGeometry& g, const Particles& pa
     // Mirror images across the domain walls (see the header).
     Particles mirrored;
     mirrored.position = particles.position;
+    std::vector<size_t> source(particles.size());  // the particle each position is or mirrors
+    for (size_t i = 0; i < source.size(); ++i) source[i] = i;
     const double reach = params.searchRadiusVoxels * dx;
     const openvdb::Vec3d lo = g.min(), hi = g.min() + dx * g.cells().asVec3d();
-    for (const openvdb::Vec3f& x : particles.position) {
+    for (size_t p = 0; p < particles.size(); ++p) {
+        const openvdb::Vec3f& x = particles.position[p];
         int near[3] = {0, 0, 0};  // −1 near the low wall, +1 near the high wall
         for (int a = 0; a < 3; ++a)
             near[a] = x[a] - lo[a] < reach ? -1 : (hi[a] - x[a] < reach ? 1 : 0);
@@ -110,7 +106,7 @@ openvdb::FloatGrid::Ptr buildFluidSdf(const GridGeometry& g, const Particles& pa
                 if (near[a] == 0) ok = false;
                 else m[a] = float(near[a] < 0 ? 2 * lo[a] - x[a] : 2 * hi[a] - x[a]);
             }
-            if (ok) mirrored.position.push_back(m);
+            if (ok) mirrored.position.push_back(m), source.push_back(p);
         }
     }
     // Mirror images across the colliders that have a contact angle (see the header).
@@ -120,7 +116,8 @@ openvdb::FloatGrid::Ptr buildFluidSdf(const GridGeometry& g, const Particles& pa
         for (size_t i = 0; i < n; ++i) {
             openvdb::Vec3d ghost;
             if (wettingGhost(g, *wettable, previous, previousAcrossWalls, params.ghostOffsetVoxels * dx,
-                             openvdb::Vec3d(mirrored.position[i]), reach, &ghost))
+                             openvdb::Vec3d(mirrored.position[i]), openvdb::Vec3d(particles.position[source[i]]),
+                             reach, &ghost))
                 mirrored.position.push_back(openvdb::Vec3f(ghost));
         }
     }
