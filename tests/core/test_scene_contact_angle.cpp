@@ -13,7 +13,7 @@ TEST(SceneContactAngle, AbsentMeansNoExtrapolation) {
     EXPECT_EQ(s.fluid.contactExtrapolation.depthVoxels, 4.0);
     EXPECT_EQ(s.fluid.contactExtrapolation.smoothingIterations, 0);
     EXPECT_EQ(s.fluid.contactExtrapolation.smoothingBandVoxels, 2.0);
-    EXPECT_EQ(s.fluid.contactExtrapolation.ghostOffsetVoxels, 0.3);
+    EXPECT_EQ(s.fluid.contactExtrapolation.ghostOffsetVoxels, 0.5);
 }
 
 TEST(SceneContactAngle, ReadsEveryShapeAndTheStageParameters) {

@@ -70,6 +70,7 @@ def check_reservoir_level(name, work):
     import numpy as np
     from capfoam import readers
     from capfoam.cases import Case
+    from capfoam.metrics import reservoir_probe_cells
     case = Case(name)
     geom = {**case.geometry, **case.geometry.get("capillary", {})}
     if "reservoir_probe" not in geom:
@@ -80,8 +81,10 @@ def check_reservoir_level(name, work):
     if snap.pressure is None:
         print(f"FAIL: {last} has no pressure grid", file=sys.stderr)
         return 1
-    lo, hi = (np.asarray(v, dtype=float) for v in geom["reservoir_probe"])
-    sel = np.all((snap.centres >= lo) & (snap.centres <= hi), axis=1) & (snap.fraction > 0.999)
+    sel = reservoir_probe_cells(snap, geom)
+    if sel.sum() < 2:
+        print(f"FAIL: {last} has {sel.sum()} liquid cells in the reservoir probe", file=sys.stderr)
+        return 1
     slope = np.polyfit(snap.centres[sel, 1], snap.pressure[sel], 1)[0]
     rho_g = case.physics["rho"] * case.physics["g"]
     level = json.loads((out / "metrics.json").read_text())["series"][-1].get("reservoir_level")

@@ -10,14 +10,16 @@
 // continued from both faces, which meet inside it: README, limitations).
 //
 // Measured (10 cells across the gap, 30 ms, μ 0.02 Pa s to settle it), arc / pressure,
-// with the ghosts' shear corrected for the meniscus's curvature (2026-12-18, δ = 0.3 voxel,
-// levelset/fluid_sdf.h): θ = 45° → 45.48° / 44.58°, 60° → 61.81° / 61.40°, 30° → 26.68° /
-// 26.39°. Sheared at θ itself (2026-12-17) they read 42.30° / 41.65°, 61.30° / 60.90° and
+// with the ghosts' shear corrected for the meniscus's curvature (δ = ½ voxel,
+// levelset/fluid_sdf.h) and stage 4 written back into the solid only (2026-12-18):
+// θ = 45° → 45.76° / 45.88°, 60° → 62.04° / 61.64°, 30° → 29.47° / 30.92° (δ 0.3 and the
+// write-back into the liquid beside the wall too: 45.48° / 44.58°, 61.81° / 61.40°, 26.68° /
+// 26.39°). Sheared at θ itself (2026-12-17) they read 42.30° / 41.65°, 61.30° / 60.90° and
 // 22.28° / 20.59° (45° at 20 cells 43.05° / 42.93°): the ghosts continue the particle
 // cloud at θ, and the surface a fraction of a voxel outside the cloud meets the wall at
 // another angle when it is curved (docs/validation.md, "Where the rest of the 45° meniscus's error
-// lives"). Asserted: the arc within 3° at 45° and 60°, within 4° at 30° (a radius of 5.8
-// voxels; sheared at θ it reads 7.7° low), the pressure's angle within 6°.
+// lives"). Asserted: the arc within 3° (at 30° a radius of 5.8 voxels; sheared at θ it
+// reads 7.7° low), the pressure's angle within 6°.
 #include "drop_util.h"
 
 #include <fmt/format.h>
@@ -120,7 +122,7 @@ TEST(SlotMeniscus, SixtyDegreesIsAnArcMeetingThePlatesAtTheContactAngle) {
 
 TEST(SlotMeniscus, ThirtyDegreesIsAnArcMeetingThePlatesAtTheContactAngle) {
     const Meniscus m = settle(30, 10, 0.03);
-    EXPECT_NEAR(m.apparentAngle, 30, 4);
+    EXPECT_NEAR(m.apparentAngle, 30, 3);
     EXPECT_NEAR(m.pressureAngle, 30, 6);
 }
 

@@ -25,7 +25,7 @@
 //                 0 = central differences of φf)}
 //     contact_extrapolation: {depth: cells = 4, smoothing_iterations: = 0,
 //                 smoothing_band: cells = 2,   (stage 4, levelset/contact_angle.h)
-//                 ghost_offset: cells = 0.3}   (the ghosts' shear on curved surfaces,
+//                 ghost_offset: cells = 0.5}   (the ghosts' shear on curved surfaces,
 //                                               levelset/fluid_sdf.h; 0 = shear at θ)
 //     bodies:                       # a list; each element has exactly one shape key
 //       - box:    {min: [..] m, max: [..] m, velocity: [..] m/s = [0,0,0],
@@ -189,7 +189,7 @@ struct Scene {
             double depthVoxels = 4;         // Algorithm 1 where φs ≤ 0 and φf < depth·dx
             int smoothingIterations = 0;    // Gaussian passes near the solid surface
             double smoothingBandVoxels = 2; // ... within this distance of it
-            double ghostOffsetVoxels = 0.3; // δ of the ghosts' shear (levelset/fluid_sdf.h)
+            double ghostOffsetVoxels = 0.5; // δ of the ghosts' shear (levelset/fluid_sdf.h)
         } contactExtrapolation;
         std::vector<FluidBody> bodies;
         std::vector<FluidEmitter> emitters;

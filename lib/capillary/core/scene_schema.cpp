@@ -115,10 +115,10 @@ std::vector<Key> declare() {
           "surface (the talk: 1; measured to bias sessile drops hydrophobic, so 0)"),
         k("fluid.contact_extrapolation.smoothing_band", T::Number, "cells", opt, "2",
           kNonNegative, "the smoothing acts within this many voxels of the solid surface"),
-        k("fluid.contact_extrapolation.ghost_offset", T::Number, "cells", opt, "0.3",
+        k("fluid.contact_extrapolation.ghost_offset", T::Number, "cells", opt, "0.5",
           kNonNegative, "distance between the particle surface and the particles the ghost "
           "images beyond a wetting wall continue; their shear is corrected for the surface's "
-          "curvature across the wall by it (0 = sheared at the contact angle itself; 0.3 measured "
+          "curvature across the wall by it (0 = sheared at the contact angle itself; 0.5 measured "
           "for particle_radius 1, docs/validation.md)"),
         k("fluid.bodies", T::List, "", opt, "", kAny,
           "initial fluid regions; each element has one shape key: box | sphere"),

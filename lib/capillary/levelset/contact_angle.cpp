@@ -102,17 +102,22 @@ openvdb::FloatGrid::Ptr extrapolateContactAngle(const GridGeometry& g,
         tools::Filter<FloatGrid, FloatGrid> filter(*wet);
         filter.gaussian(/*width=*/1, params.smoothingIterations, alpha.get());
     }
-    // The stage changes φf only near the solids: elsewhere the particle SDF stands as
-    // stage 3 left it (the redistancing also rewrites, and prunes, the values stage 3
-    // left inactive, which the other stages read).
+    // The stage changes φf only inside the solids (φs ≤ 0): everywhere else the particle
+    // SDF stands as stage 3 left it. The redistancing also rewrites, and prunes, the values
+    // stage 3 left inactive, which the other stages read; and written back into the liquid
+    // cells beside the wall too, it moved the liquid's own crossings there and read the
+    // wall column's curvature at a third of the meniscus's (a 30° slot meniscus at 10
+    // cells settled at 26.7°; written back into the solid only, 29.5°: docs/validation.md).
     FloatGrid::Ptr result = phiF.deepCopy();
     result->tree().topologyUnion(phiS->tree());
     tree::LeafManager<FloatTree> out(result->tree());
     out.foreach([&](FloatTree::LeafNodeType& leaf, size_t) {
         auto s = phiS->getConstAccessor();
         auto w = wet->getConstAccessor();
-        for (auto it = leaf.beginValueOn(); it; ++it)
-            if (s.isValueOn(it.getCoord())) it.setValue(w.getValue(it.getCoord()));
+        for (auto it = leaf.beginValueOn(); it; ++it) {
+            float ps;
+            if (s.probeValue(it.getCoord(), ps) && ps <= 0.f) it.setValue(w.getValue(it.getCoord()));
+        }
     });
     wet = result;
     wet->setTransform(g.transform());

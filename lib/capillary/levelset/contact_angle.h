@@ -25,8 +25,8 @@
 // `smoothingIterations` Gaussian passes (OpenVDB tools::Filter::gaussian, 3³) in the
 // solid voxels within smoothingBand voxels of its surface, as the talk does ("near the
 // solid surface"): the continuation meets the wall unevenly and its kinks would show in
-// the curvature. The liquid's own surface is left as stage 3 built it (contact_angle.cpp
-// says what smoothing it did). Beyond the band of the solids φf is not changed at all.
+// the curvature. Only the solid voxels (φs ≤ 0) take the result: the liquid's own
+// surface, outside the solid, is left as stage 3 built it (contact_angle.cpp says why).
 // The default is no pass: measured on the quarter sessile drop at 10 voxels per radius
 // (θ = 60°, tests/physics/test_sessile_drop.cpp, before the ghost particles were sheared,
 // levelset/fluid_sdf.h), one pass raised the time-mean apparent angle from 74° to 86° —

@@ -190,6 +190,9 @@ openvdb::FloatGrid::Ptr computeCurvature(const GridGeometry& g, const openvdb::F
     // the cells of the particles that have ghosts (φs ∈ [0, reach), the centre within
     // √3/2 voxel of the particle).
     const double wallReach = (params.wallReachVoxels + 1) * dx;
+    // The differences' κ⊥ only where their diagonal neighbours (√2 voxels) stay inside
+    // φf's narrow band (its background is the band's half width): 1.59 voxels for 3.
+    const float differencesReach = float(std::abs(phi.background()) - std::sqrt(2.0) * dx);
     FloatGrid::Ptr across;
     if (wetting && acrossWalls) {
         across = FloatGrid::create(0.f);
@@ -227,9 +230,7 @@ openvdb::FloatGrid::Ptr computeCurvature(const GridGeometry& g, const openvdb::F
             double k = 0, kw = 0;
             const openvdb::Vec3d* n = wallNormal ? &*wallNormal : nullptr;
             const bool fitted = fit && fittedCurvature(g, acc, c, params.fitRadius, dx, &k, n, &kw);
-            // The differences' κ⊥ only within 1.5 voxels of the surface: farther out their
-            // diagonal neighbours lie beyond φf's band of 3 voxels (its clamped values).
-            const bool differencesAcross = n && !fitted && std::abs(acc.getValue(c)) < float(1.5 * dx);
+            const bool differencesAcross = n && !fitted && std::abs(acc.getValue(c)) < differencesReach;
             if (!fitted || !read) {
                 double kd = 0;
                 k = meanCurvatureSum(acc, c, dx, differencesAcross ? n : nullptr, &kd);

@@ -75,8 +75,9 @@ struct CurvatureParams {
 // in the surface's tangent plane, the direction perpendicular to the contact line — 0
 // where the surface is within ~6° of parallel to the wall (a film). From the fitted
 // paraboloid, or where the fit does not run (fitRadius 0, or too few crossings) from the
-// central differences, carried to the surface, at the cells within 1.5 voxels of it
-// (farther, their stencil leaves φf's band). The ghost particles' shear reads it
+// central differences, carried to the surface, at the cells where their stencil stays
+// within φf's band (|φf| < background − √2 dx: 1.59 voxels for the default 3). The
+// ghost particles' shear reads it
 // (levelset/fluid_sdf.h; 0 at the cells where it is not given).
 openvdb::FloatGrid::Ptr computeCurvature(const GridGeometry& g, const openvdb::FloatGrid& phi,
                                          const CurvatureParams& params,

@@ -30,10 +30,10 @@
 // and a 30° one at 22.3° (docs/validation.md). So the ghosts are sheared for θ_g with
 // cos θ_g = cos θ / (1 − κ⊥ δ), κ⊥ the surface's normal curvature across the wall
 // (positive convex; `previousAcrossWalls`, the last substep's fit, levelset/curvature.h),
-// κ⊥δ clamped to ±½; δ = fluid.contact_extrapolation.ghost_offset (voxels). δ is not
-// derived: for the default particle radius (1 voxel) the slot's 45° meniscus reads 47.1°
-// at δ = ½ and 45.5° at 0.3, the default (then 30° → 26.7°, 60° → 61.8°, the capillary
-// rise at 10 cells +0.9% of Jurin's height; docs/validation.md). A simplification: κ⊥ is
+// κ⊥δ clamped to ±½; δ = fluid.contact_extrapolation.ghost_offset (voxels). δ is
+// measured, not derived: for the default particle radius (1 voxel) and stage 4 written
+// back into the solid only, δ = ½ (the default) puts the slot's menisci at 10 cells at
+// 29.5° (30°), 45.8° (45°) and 62.0° (60°; docs/validation.md). A simplification: κ⊥ is
 // the previous substep's, read at the particle's cell (the paraboloid fit's, or the
 // central differences' where the fit does not run).
 // The result is a level set (GRID_LEVEL_SET, negative inside, world units) whose narrow
@@ -52,7 +52,7 @@ struct FluidSdfParams {
     double radiusVoxels = 1.0;        // r / dx
     double searchRadiusVoxels = 2.0;  // R / dx
     int halfWidth = 3;                // narrow-band half width in voxels
-    double ghostOffsetVoxels = 0.3;   // δ / dx: the ghosts' shear for a curved surface (header)
+    double ghostOffsetVoxels = 0.5;   // δ / dx: the ghosts' shear for a curved surface (header)
 };
 
 openvdb::FloatGrid::Ptr buildFluidSdf(const GridGeometry& g, const Particles& particles,

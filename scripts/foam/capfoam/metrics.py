@@ -171,6 +171,16 @@ def laplace_pressure(snap, centroid, volume):
     return float(snap.pressure[inside].mean() - p_out)
 
 
+def reservoir_probe_cells(snap, g):
+    """The liquid cells (f > 0.999) in geometry's "reservoir_probe" box [min, max], as a
+    boolean mask over snap's cells; None where the case has no probe."""
+    probe = g.get("reservoir_probe")
+    if probe is None:
+        return None
+    lo, hi = (np.asarray(v, dtype=float) for v in probe)
+    return np.all((snap.centres >= lo) & (snap.centres <= hi), axis=1) & (snap.fraction > 0.999)
+
+
 def reservoir_level(snap, g, physics):
     """y0 of step 5: the level at which the liquid's pressure is zero.  OpenFOAM's slot
     has it by its inlet's boundary condition (p_rgh = 0 at y = column_min's y); a closed
@@ -178,13 +188,11 @@ def reservoir_level(snap, g, physics):
     y0 = <y + p / (rho g)> over the liquid cells (f > 0.999) in geometry's
     "reservoir_probe" box [min, max] — its far-field flat level, whatever its menisci.
     None where there is no probe."""
-    probe = g.get("reservoir_probe")
-    if probe is None:
+    sel = reservoir_probe_cells(snap, g)
+    if sel is None:
         return None
     if snap.pressure is None:
         raise ValueError("reservoir_probe needs the frames' pressure grid")
-    lo, hi = (np.asarray(v, dtype=float) for v in probe)
-    sel = np.all((snap.centres >= lo) & (snap.centres <= hi), axis=1) & (snap.fraction > 0.999)
     if not sel.any():
         return math.nan
     rho_g = physics["rho"] * physics["g"]
