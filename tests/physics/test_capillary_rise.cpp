@@ -84,9 +84,11 @@ colliders:
 // contact-angle depth, the continuation from the plate's outer face (a reservoir level
 // lower) cut off the slot's (3 voxels at 5 cells: +30.3% against +18.8% with 10).
 // Measured 2026-12-18 with the ghosts' shear corrected for the meniscus's curvature
-// (levelset/fluid_sdf.h, δ = 0.3 voxel): 10 cells settled from 45 ms on at 1.044–1.061 mm,
-// the 80–160 ms mean 1.047 mm, +0.9% (the 5%); 5 cells the 125–250 ms mean
-// 1.034 mm, −0.4% (END 0.25). Before the correction +3.1% and +16.2% (the meniscus too
+// (levelset/fluid_sdf.h, δ = ½ voxel) and stage 4 written back into the solid only: 10
+// cells settled from 50 ms on at 1.030–1.046 mm, the 80–160 ms mean 1.035 mm, −0.3% (the
+// issue's 5%); 5 cells the 125–250 ms mean 1.025 mm, −1.2% (END 0.25). With δ 0.3 and the
+// write-back into the liquid beside the wall +0.9% and −0.4%; before the correction
+// +3.1% and +16.2% (the meniscus too
 // wetting, test_slot_meniscus.cpp); +6.4% at 10 before the curvature fit's quartic,
 // +14.8% before the contact-angle stage's Newton step. docs/validation.md.
 // CAPILLARY_RISE_STUDY=1 runs it; CAPILLARY_RISE_THETA (degrees, 45), CAPILLARY_RISE_CELLS
