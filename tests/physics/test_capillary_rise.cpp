@@ -12,6 +12,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
+#include <vector>
 
 namespace capillary {
 namespace {
@@ -55,7 +57,10 @@ colliders:
 )",
                                          width, 4 * dx, dx, -kG, kSigma, half, half + plate,
                                          4 * dx + 0.001, theta, viscosity);
-    Simulation sim(test::sceneFrom(yaml));
+    std::vector<std::string> overrides;  // the ghosts' offset δ, voxels (levelset/fluid_sdf.h)
+    if (const char* delta = std::getenv("CAPILLARY_RISE_GHOST_OFFSET"))
+        overrides.push_back(std::string("fluid.contact_extrapolation.ghost_offset=") + delta);
+    Simulation sim(test::sceneFrom(yaml, overrides));
     Rise r;
     int n = 0;
     double nextPrint = 0;
@@ -92,8 +97,9 @@ colliders:
 // wetting, test_slot_meniscus.cpp); +6.4% at 10 before the curvature fit's quartic,
 // +14.8% before the contact-angle stage's Newton step. docs/validation.md.
 // CAPILLARY_RISE_STUDY=1 runs it; CAPILLARY_RISE_THETA (degrees, 45), CAPILLARY_RISE_CELLS
-// (10), CAPILLARY_RISE_VISCOSITY (Pa s, 0.02), CAPILLARY_RISE_PLATE (voxels, 10) and
-// CAPILLARY_RISE_END (s, 0.1; the mean is over its second half) vary it.
+// (10), CAPILLARY_RISE_VISCOSITY (Pa s, 0.02), CAPILLARY_RISE_PLATE (voxels, 10),
+// CAPILLARY_RISE_GHOST_OFFSET (voxels, the scene default ½) and CAPILLARY_RISE_END (s, 0.1;
+// the mean is over its second half) vary it.
 TEST(CapillaryRise, JurinHeightBetweenPlates) {
     if (!std::getenv("CAPILLARY_RISE_STUDY")) GTEST_SKIP() << "set CAPILLARY_RISE_STUDY=1";
     const double theta = test::numberFromEnv("CAPILLARY_RISE_THETA", 45), gap = 0.001;

@@ -27,6 +27,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <vector>
 
 namespace capillary {
@@ -66,8 +68,9 @@ double arcRadius(const std::vector<double>& x, const std::vector<double>& h) {
 struct Meniscus { double apparentAngle, pressureAngle; };
 
 // The half slot at `cells` across the gap w = 1 mm; the time mean of the column heights
-// over the second half of `end`, and the liquid's pressure at the end.
-Meniscus settle(double theta, double cells, double end) {
+// over the second half of `end`, and the liquid's pressure at the end. `overrides` are
+// scene keys set on top (key=value, as capillary-run's --set).
+Meniscus settle(double theta, double cells, double end, const std::vector<std::string>& overrides = {}) {
     const double gap = 0.001, dx = gap / cells, half = 0.5 * gap, plate = 20 * dx;
     const std::string yaml = fmt::format(R"(
 domain: {{min: [0, 0, 0], max: [{0}, 0.002, {1}], dx: {2}, walls: free_slip}}
@@ -83,7 +86,7 @@ colliders:
 )",
                                          half + plate, 4 * dx, dx, test::kWaterSigma, half,
                                          half + plate + 0.001, 4 * dx + 0.001, theta);
-    Simulation sim(test::sceneFrom(yaml));
+    Simulation sim(test::sceneFrom(yaml, overrides));
     const int columns = int(std::lround(half / dx));
     std::vector<double> x(columns), h(columns, 0.0);
     for (int i = 0; i < columns; ++i) x[i] = (i + 0.5) * dx;
@@ -100,10 +103,12 @@ colliders:
     Meniscus m;
     m.apparentAngle = std::acos(std::min(1.0, half / r)) * 180 / M_PI;
     m.pressureAngle = std::acos(std::min(1.0, -p * half / test::kWaterSigma)) * 180 / M_PI;
-    std::printf("slot meniscus theta %.0f deg, %.0f cells across 1 mm, no gravity: arc radius %.4f mm "
+    std::string set;
+    for (const std::string& o : overrides) set += " " + o;
+    std::printf("slot meniscus theta %.0f deg, %.0f cells across 1 mm, no gravity%s: arc radius %.4f mm "
                 "(exact %.4f), apparent angle %.2f deg; liquid pressure %.1f Pa (exact %.1f), "
                 "its angle %.2f deg\n",
-                theta, cells, r * 1e3, half / std::cos(theta * M_PI / 180) * 1e3, m.apparentAngle,
+                theta, cells, set.c_str(), r * 1e3, half / std::cos(theta * M_PI / 180) * 1e3, m.apparentAngle,
                 p, -test::kWaterSigma * std::cos(theta * M_PI / 180) / half, m.pressureAngle);
     return m;
 }
@@ -124,6 +129,24 @@ TEST(SlotMeniscus, ThirtyDegreesIsAnArcMeetingThePlatesAtTheContactAngle) {
     const Meniscus m = settle(30, 10, 0.03);
     EXPECT_NEAR(m.apparentAngle, 30, 3);
     EXPECT_NEAR(m.pressureAngle, 30, 6);
+}
+
+// The ghosts' offset δ (fluid.contact_extrapolation.ghost_offset) is measured, not
+// derived (levelset/fluid_sdf.h): this study is how. Not part of the suite (~80 s a run).
+// CAPILLARY_SLOT_STUDY=1 runs θ ∈ CAPILLARY_SLOT_ANGLES (degrees, default 30,45,60) for
+// δ ∈ CAPILLARY_SLOT_OFFSETS (voxels, default 0.3,0.5) at CAPILLARY_SLOT_CELLS (10) across
+// the gap, viscosity CAPILLARY_SLOT_VISCOSITY (Pa s, 0.02; water's 1e-3 rocks the
+// meniscus, as the capillary-rise case's column), for CAPILLARY_SLOT_END (s, 0.03).
+TEST(SlotMeniscus, GhostOffsetStudy) {
+    if (!std::getenv("CAPILLARY_SLOT_STUDY")) GTEST_SKIP() << "set CAPILLARY_SLOT_STUDY=1";
+    const double cells = test::numberFromEnv("CAPILLARY_SLOT_CELLS", 10);
+    const double mu = test::numberFromEnv("CAPILLARY_SLOT_VISCOSITY", 0.02);
+    const double end = test::numberFromEnv("CAPILLARY_SLOT_END", 0.03);
+    for (double delta : test::listFromEnv("CAPILLARY_SLOT_OFFSETS", {0.3, 0.5}))
+        for (double theta : test::listFromEnv("CAPILLARY_SLOT_ANGLES", {30, 45, 60}))
+            settle(theta, cells, end,
+                   {fmt::format("fluid.contact_extrapolation.ghost_offset={}", delta),
+                    fmt::format("fluid.viscosity={}", mu)});
 }
 
 }  // namespace
