@@ -8,7 +8,8 @@ rejected before the run starts, exits non-zero with a message naming the key or 
 file, and writes nothing (the --out folder does not exist afterwards). And the good path:
 the built-in scene to t = 0.05 s (one frame at 24 fps) exits 0 and writes frame.0000.vdb,
 frame.0001.vdb, stats.csv (DESIGN's columns) and run.json (totals.wall_seconds), and the
-frames open with pyopenvdb and vdb_print.
+frames open with pyopenvdb and vdb_print; `output.grids: diagnostic` adds the contact-angle
+stage's grids, which hold what they must on a 90° hemisphere.
 
 Usage: CAPILLARY_RUN=build/drivers/capillary-run /usr/bin/python3 test_cli.py [Test.name]
 """
@@ -124,6 +125,39 @@ class DefaultScene(unittest.TestCase):
             self.assertIn("Name: surface", v.stdout)
             self.assertIn("Name: particles", v.stdout)
             self.assertIn("ptdataidx", v.stdout)  # a PointDataGrid
+        finally:
+            shutil.rmtree(tmp)
+
+
+class DiagnosticGrids(unittest.TestCase):
+    def test_wetting_scene_writes_the_contact_angle_stage_grids(self):
+        # output.grids: diagnostic adds stage 4's wetted surface, κ and κ⊥ (1/m), read back
+        # for what they must hold on a θ = 90° hemisphere (R0 = 1 mm, its own equilibrium):
+        # κ near the apex 2/R0 = 2000 1/m (the fit, within 10%; 2143 measured at 2 ms, the
+        # inviscid drop rocking a little at the symmetry corner); inside the plate beneath
+        # the drop the wetted surface reads liquid (Algorithm 1 continues it down); κ⊥
+        # given beside the plate, where the ghosts read it.
+        p, out, tmp = run(os.path.join(SCENES, "wetting_diagnostic.yaml"), "--quiet")
+        try:
+            self.assertEqual(p.returncode, 0, p.stderr)
+            frame = os.path.join(out, "frame.0001.vdb")
+            check = """
+import pyopenvdb as vdb, sys
+f = sys.argv[1]
+grids = {n: vdb.read(f, n) for n in ("surface", "surface_wetted", "curvature", "curvature_across_walls")}
+def at(name, x):
+    g = grids[name]
+    return g.getConstAccessor().getValue(g.transform.worldToIndexCellCentered(x))
+assert grids["surface_wetted"].gridClass == vdb.GridClass.LEVEL_SET
+k = at("curvature", (0.00005, 0.00095, 0.00005))
+assert abs(k - 2000.0) < 200.0, ("apex curvature", k)
+w = at("surface_wetted", (0.0002, -0.00015, 0.0002))
+assert w < 0, ("wetted surface beneath the drop", w)
+assert grids["curvature_across_walls"].activeVoxelCount() > 0
+"""
+            c = subprocess.run(["/usr/bin/python3", "-c", check, frame], capture_output=True,
+                               text=True)
+            self.assertEqual(c.returncode, 0, c.stderr)
         finally:
             shutil.rmtree(tmp)
 

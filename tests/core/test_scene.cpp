@@ -120,6 +120,7 @@ TEST(Scene, FillsEveryDefault) {
     EXPECT_EQ(s.solver.pressureRtol, 1e-8);
     EXPECT_EQ(s.output.dir, "out");
     EXPECT_EQ(s.output.every, 1);
+    EXPECT_FALSE(s.output.diagnosticGrids);
     // The resolved YAML names every key, the defaulted ones too.
     for (const char* key :
          {"time:", "end: 1.0", "fps: 24", "gravity: [0, -9.81, 0]", "density: 1000",
@@ -258,6 +259,11 @@ TEST(Scene, DefaultSceneValidates) {
     EXPECT_EQ(s.colliders[0].shape.center, (Vec3d{0.11, 0.0, 0.04}));
     EXPECT_EQ(s.colliders[0].shape.radius, 0.02);
     EXPECT_EQ(s.output.dir, "out");
+}
+
+TEST(Scene, DiagnosticGridsAreChosenByOutputGrids) {
+    EXPECT_TRUE(loadSceneFromString(kFull, "test.yaml", {"output.grids=diagnostic"}).output.diagnosticGrids);
+    EXPECT_FALSE(loadSceneFromString(kFull, "test.yaml", {"output.grids=standard"}).output.diagnosticGrids);
 }
 
 TEST(Scene, LoadsFromFile) {

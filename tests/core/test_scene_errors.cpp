@@ -44,6 +44,7 @@ TEST(SceneErrors, UnknownKeys) {
          "test.yaml:3:", "unknown key 'colliders[0].box.roughness.multiplier'"},
         {"domain: {min: [0, 0, 0], max: [1, 1, 1], dx: 0.1, walls: sticky}\n", "test.yaml:1:",
          "domain.walls"},
+        {kDomain + "output: {grids: everything}\n", "test.yaml:2:", "output.grids"},
         {kDomain + kBodies + "    - sphere: {center: [0.5, 0.5, 0.5], radius: 0.1, colour: red}\n",
          "test.yaml:4:", "unknown key 'fluid.bodies[0].sphere.colour'"},
         {kDomain + kBodies +

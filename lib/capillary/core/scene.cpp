@@ -532,6 +532,7 @@ Scene Loader::read(const YAML::Node& r) const {
     s.solver.densityCorrection = number(v["density_correction"]);
     s.output.dir = r["output"]["dir"].Scalar();
     s.output.every = integer(r["output"]["every"]);
+    s.output.diagnosticGrids = r["output"]["grids"].Scalar() == "diagnostic";
     return s;
 }
 

@@ -210,7 +210,11 @@ struct Scene {
         double viscosityRtol = 1e-6;
         double densityCorrection = 0.1;     // per substep, see particles/particle_density.h
     } solver;
-    struct Output { std::string dir = "out"; int every = 1; } output;
+    struct Output {
+        std::string dir = "out";
+        int every = 1;
+        bool diagnosticGrids = false;  // output.grids: diagnostic (io/frame_writer.h)
+    } output;
 };
 
 // Loads and validates a scene file, applying `overrides` ("key.path=value", the value

@@ -266,10 +266,14 @@ std::vector<Key> declare() {
         k("output", T::Map, "", opt, "", kAny, "what is written where"),
         k("output.dir", T::String, "", opt, "out", kAny, "output directory (--out overrides)"),
         k("output.every", T::Integer, "frames", opt, "1", kAtLeastOne, "write every n-th frame"),
+        k("output.grids", T::Enum, "", opt, "standard", kAny,
+          "grids in each frame: standard (surface, pressure, particles) or diagnostic (also "
+          "surface_wetted, curvature and curvature_across_walls, 1/m)"),
     });
     for (Key& key : v) {
         if (key.path == "solver.transfer") key.choices = {"apic", "flip"};
         if (key.path == "domain.walls") key.choices = {"no_slip", "free_slip"};
+        if (key.path == "output.grids") key.choices = {"standard", "diagnostic"};
     }
     return v;
 }

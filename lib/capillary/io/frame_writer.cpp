@@ -24,6 +24,17 @@ void writeFrame(const std::string& dir, int frame, const Simulation& sim) {
     grids.push_back(surface);
     grids.push_back(sim.pressure().deepCopy());
     grids.push_back(makePointDataGrid(sim.geometry(), sim.particles(), /*withVelocity=*/true));
+    if (sim.scene().output.diagnosticGrids) {
+        auto add = [&](const openvdb::FloatGrid* grid, const char* name) {
+            if (!grid) return;
+            openvdb::FloatGrid::Ptr copy = grid->deepCopy();
+            copy->setName(name);
+            grids.push_back(copy);
+        };
+        add(&sim.wettedFluidSdf(), "surface_wetted");
+        add(sim.curvature(), "curvature");
+        add(sim.curvatureAcrossWalls(), "curvature_across_walls");
+    }
     try {
         openvdb::io::File file(tmp.string());
         file.write(grids);

@@ -4,8 +4,14 @@
 //
 // The file holds the FloatGrid level set `surface` (world units, negative inside the
 // fluid), the FloatGrid `pressure` (Pa at the fluid cells of the last pressure solve, air
-// at 0) and the points grid `particles` with a Vec3f attribute `v` (m/s). It is written
-// to a temporary name and renamed, so a reader never sees half a frame.
+// at 0) and the points grid `particles` with a Vec3f attribute `v` (m/s). With the scene's
+// `output.grids: diagnostic` also the FloatGrids `surface_wetted` (φf continued into the
+// wetting solids by stage 4: what curvature, viscosity and pressure read), `curvature`
+// (κ, 1/m, the cells within 2 voxels of the surface; the surface-tension boundary value is
+// σκ) and, where colliders have a contact angle and ghost_offset > 0,
+// `curvature_across_walls` (κ⊥, 1/m, the ghosts' shear correction, levelset/fluid_sdf.h),
+// each as the frame's last substep left it. It is written to a temporary name and
+// renamed, so a reader never sees half a frame.
 #pragma once
 
 #include <string>

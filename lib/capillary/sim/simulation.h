@@ -65,6 +65,9 @@ public:
     const openvdb::FloatGrid& wettedFluidSdf() const { return *phiWetted_; }
     // κ (1/m) near the surface, null when the scene has no surface tension.
     const openvdb::FloatGrid* curvature() const { return kappa_.get(); }
+    // κ⊥ (1/m) beside the colliders with a contact angle, which the next substep's ghost
+    // particles read (levelset/curvature.h); null without them or with ghost_offset 0.
+    const openvdb::FloatGrid* curvatureAcrossWalls() const { return kappaAcrossWalls_.get(); }
     // p (Pa) at the fluid cells from the last pressure solve.
     const openvdb::FloatGrid& pressure() const { return *pressure_; }
     const MacVelocity& velocity() const { return u_; }
