@@ -144,7 +144,7 @@ class DiagnosticGrids(unittest.TestCase):
             check = """
 import pyopenvdb as vdb, sys
 f = sys.argv[1]
-grids = {n: vdb.read(f, n) for n in ("surface", "surface_wetted", "curvature", "curvature_across_walls")}
+grids = {n: vdb.read(f, n) for n in ("surface_wetted", "curvature", "curvature_across_walls")}
 def at(name, x):
     g = grids[name]
     return g.getConstAccessor().getValue(g.transform.worldToIndexCellCentered(x))

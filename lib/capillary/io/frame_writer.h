@@ -6,7 +6,8 @@
 // fluid), the FloatGrid `pressure` (Pa at the fluid cells of the last pressure solve, air
 // at 0) and the points grid `particles` with a Vec3f attribute `v` (m/s). With the scene's
 // `output.grids: diagnostic` also the FloatGrids `surface_wetted` (φf continued into the
-// wetting solids by stage 4: what curvature, viscosity and pressure read), `curvature`
+// wetting solids by stage 4: what curvature, viscosity and pressure read; `surface` again
+// when no collider has a contact angle), `curvature`
 // (κ, 1/m, the cells within 2 voxels of the surface; the surface-tension boundary value is
 // σκ) and, where colliders have a contact angle and ghost_offset > 0,
 // `curvature_across_walls` (κ⊥, 1/m, the ghosts' shear correction, levelset/fluid_sdf.h),

@@ -108,23 +108,21 @@ openvdb::FloatGrid::Ptr extrapolateContactAngle(const GridGeometry& g,
     // cells beside the wall too, it moved the liquid's own crossings there and read the
     // wall column's curvature at a third of the meniscus's (a 30° slot meniscus at 10
     // cells settled at 26.7°; written back into the solid only, 29.5°: docs/validation.md).
-    // (The solid voxels join φf's topology; the band's voxels outside the solids keep
-    // stage 3's activity, so that no inactive ±background value turns active there.)
-    FloatGrid::Ptr solidInside = phiS->deepCopy();
-    tree::LeafManager<FloatTree>(solidInside->tree()).foreach([](FloatTree::LeafNodeType& leaf, size_t) {
+    // Only the solid voxels join φf's topology (phiS is not read past here, so it keeps
+    // those alone): the band's voxels outside the solids keep stage 3's activity, and no
+    // inactive ±background value turns active there.
+    tree::LeafManager<FloatTree>(phiS->tree()).foreach([](FloatTree::LeafNodeType& leaf, size_t) {
         for (auto it = leaf.beginValueOn(); it; ++it)
             if (*it > 0.f) it.setValueOff();
     });
     FloatGrid::Ptr result = phiF.deepCopy();
-    result->tree().topologyUnion(solidInside->tree());
+    result->tree().topologyUnion(phiS->tree());
     tree::LeafManager<FloatTree> out(result->tree());
     out.foreach([&](FloatTree::LeafNodeType& leaf, size_t) {
         auto s = phiS->getConstAccessor();
         auto w = wet->getConstAccessor();
-        for (auto it = leaf.beginValueOn(); it; ++it) {
-            float ps;
-            if (s.probeValue(it.getCoord(), ps) && ps <= 0.f) it.setValue(w.getValue(it.getCoord()));
-        }
+        for (auto it = leaf.beginValueOn(); it; ++it)
+            if (s.isValueOn(it.getCoord())) it.setValue(w.getValue(it.getCoord()));
     });
     wet = result;
     wet->setTransform(g.transform());
