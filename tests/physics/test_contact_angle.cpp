@@ -205,5 +205,62 @@ TEST(ContactAngleStage, LeavesTheLiquidAwayFromTheSolidAsItWas) {
     EXPECT_LT(worst, 0.05);
 }
 
+// A quarter drop of radius 0.5 mm hovering `gapVoxels` above a plate of contact angle θ.
+std::string hoveringDropScene(double theta, double gapVoxels) {
+    const double dx = 1e-4, r = 5e-4, cy = gapVoxels * dx + r;
+    return fmt::format(R"(
+domain: {{min: [0, -0.0003, 0], max: [0.0008, {1}, 0.0008], dx: {2}, walls: free_slip}}
+time: {{end: 0.01, fps: 100}}
+gravity: [0, 0, 0]
+fluid:
+  surface_tension: 0.072
+  bodies:
+    - sphere: {{center: [0, {3}, 0], radius: {4}}}
+colliders:
+  - box: {{min: [-0.001, -0.001, -0.001], max: [0.002, 0.0, 0.002], contact_angle: {0}}}
+)",
+                       theta, cy + r + 3 * dx, dx, cy, r);
+}
+
+TEST(ContactAngleStage, ReadsAirInTheWallBeneathADropThatDoesNotTouchIt) {
+    // The stage sweeps φf only near the solids (contact_angle.cpp). A drop 2 voxels above
+    // the plate is inside that region: the wall's first voxel row beneath it must read
+    // air (Algorithm 1 there: φf(wall) + cos θ φs ≥ 2 dx − ½ dx cos θ > 0). 6 voxels up,
+    // the band reaches the plate but no surface is within the stage's reach; 20 voxels up
+    // the band does not reach it at all: the wetted φf is the particle φf (an empty
+    // region must not leave unswept values behind). Every solid voxel's value is finite
+    // and within the stage's clamp, (⌈depth⌉ + 2) voxels.
+    for (const double theta : {45.0, 90.0}) {
+        for (const double gap : {2.0, 6.0, 20.0}) {
+            Simulation sim(test::sceneFrom(hoveringDropScene(theta, gap)));
+            const double dx = sim.geometry().dx();
+            const double limit = (4 + 2) * dx;
+            int wallRow = 0, airInWallRow = 0, solid = 0, bounded = 0, changed = 0;
+            auto a = sim.fluidSdf().getConstAccessor();
+            for (auto it = sim.wettedFluidSdf().cbeginValueOn(); it; ++it) {
+                const openvdb::Coord c = it.getCoord();
+                const double phiS = sim.solids().phi(sim.geometry().cellCenter(c));
+                if (phiS > 0) continue;
+                ++solid;
+                if (std::isfinite(*it) && std::abs(*it) <= limit + 1e-9) ++bounded;
+                if (*it != a.getValue(c)) ++changed;
+                if (phiS > -dx && sim.geometry().insideDomain(c)) {
+                    ++wallRow;
+                    if (*it > 0) ++airInWallRow;
+                }
+            }
+            std::printf("hovering drop, theta %.0f, gap %.0f voxels: %d solid voxels (%d in the "
+                        "wall row, %d of them air), %d changed from the particle SDF\n",
+                        theta, gap, solid, wallRow, airInWallRow, changed);
+            EXPECT_EQ(bounded, solid) << "θ " << theta << ", gap " << gap;
+            EXPECT_EQ(airInWallRow, wallRow) << "θ " << theta << ", gap " << gap;
+            if (gap == 2.0) EXPECT_GT(wallRow, 20) << "θ " << theta;
+            if (gap == 20.0) EXPECT_EQ(changed, 0) << "θ " << theta;
+            sim.substep(sim.nextTimeStep(1.0));  // and the substep runs on it
+            EXPECT_TRUE(std::isfinite(sim.kineticEnergy())) << "θ " << theta << ", gap " << gap;
+        }
+    }
+}
+
 }  // namespace
 }  // namespace capillary

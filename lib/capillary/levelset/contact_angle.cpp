@@ -5,9 +5,11 @@
 #include <openvdb/tools/FastSweeping.h>
 #include <openvdb/tools/Filter.h>
 #include <openvdb/tools/Interpolation.h>
+#include <openvdb/tools/Morphology.h>
 #include <openvdb/tools/Prune.h>
 #include <openvdb/tree/LeafManager.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace capillary {
@@ -36,6 +38,23 @@ openvdb::FloatGrid::Ptr solidDistanceNear(const GridGeometry& g, const SolidSet&
     return phiS;
 }
 
+// φf on the voxels within `margin` of phiS's (26-neighbour dilation): all the stage reads
+// and writes, since a solid voxel's redistanced value depends only on φf within its own
+// distance of the surface. Sweeping the whole band walked the liquid's surface far from
+// any wall too (a drop at 32 voxels per radius: the stage 123 → 79 ms a substep with the
+// clip, the results equal to 5e-6 voxel; docs/performance.md). The clipped
+// voxels turn inactive and keep their values, which give the sweeps the sign beyond the
+// edge and the seeds' crossings there.
+openvdb::FloatGrid::Ptr fluidNearSolids(const openvdb::FloatGrid& phiF,
+                                        const openvdb::FloatGrid& phiS, int margin) {
+    using namespace openvdb;
+    MaskTree region(phiS.tree(), false, TopologyCopy());
+    tools::dilateActiveValues(region, margin, tools::NN_FACE_EDGE_VERTEX, tools::EXPAND_TILES);
+    FloatGrid::Ptr near = phiF.deepCopy();
+    near->tree().topologyIntersection(region);
+    return near;
+}
+
 }  // namespace
 
 openvdb::FloatGrid::Ptr extrapolateContactAngle(const GridGeometry& g,
@@ -51,9 +70,16 @@ openvdb::FloatGrid::Ptr extrapolateContactAngle(const GridGeometry& g,
     // Algorithm 1 reads φf up to depth·dx into the solid; the particle SDF is a distance
     // only ~1.5 voxels out (its redistancing's band), so fast sweeping carries it out
     // (tools::maskSdf into the solid voxels alone was measured wrong by up to 4 voxels).
-    const FloatGrid::Ptr particles = tools::dilateSdf(
-        phiF, int(std::ceil(params.depthVoxels)) + 1, tools::NN_FACE_EDGE_VERTEX, /*nIter=*/1,
-        tools::FastSweepingDomain::SWEEP_GREATER_THAN_ISOVALUE);
+    // Both sweeps run on φf near the solids only; values past `margin` voxels are clamped
+    // in the write-back below (a solid voxel that far from the surface, or cut off from it
+    // in the clipped region, reads a saturated distance of the right sign).
+    const int reachVoxels = int(std::ceil(params.depthVoxels)) + 1;
+    const int margin = reachVoxels + 1;
+    const FloatGrid::Ptr near = fluidNearSolids(phiF, *phiS, margin);
+    FloatGrid::Ptr particles = tools::dilateSdf(*near, reachVoxels, tools::NN_FACE_EDGE_VERTEX,
+                                                /*nIter=*/1,
+                                                tools::FastSweepingDomain::SWEEP_GREATER_THAN_ISOVALUE);
+    if (!particles) particles = near;
     FloatGrid::Ptr wet = particles->deepCopy();
     wet->tree().topologyUnion(phiS->tree());
 
@@ -117,12 +143,14 @@ openvdb::FloatGrid::Ptr extrapolateContactAngle(const GridGeometry& g,
     });
     FloatGrid::Ptr result = phiF.deepCopy();
     result->tree().topologyUnion(phiS->tree());
+    const float limit = float(margin * dx);
     tree::LeafManager<FloatTree> out(result->tree());
     out.foreach([&](FloatTree::LeafNodeType& leaf, size_t) {
         auto s = phiS->getConstAccessor();
         auto w = wet->getConstAccessor();
         for (auto it = leaf.beginValueOn(); it; ++it)
-            if (s.isValueOn(it.getCoord())) it.setValue(w.getValue(it.getCoord()));
+            if (s.isValueOn(it.getCoord()))
+                it.setValue(std::clamp(w.getValue(it.getCoord()), -limit, limit));
     });
     wet = result;
     wet->setTransform(g.transform());
