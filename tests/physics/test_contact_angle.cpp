@@ -205,8 +205,9 @@ TEST(ContactAngleStage, LeavesTheLiquidAwayFromTheSolidAsItWas) {
     EXPECT_LT(worst, 0.05);
 }
 
-// A quarter drop of radius 0.5 mm hovering `gapVoxels` above a plate of contact angle θ.
-std::string hoveringDropScene(double theta, double gapVoxels) {
+// A quarter drop of radius 0.5 mm hovering `gapVoxels` above a plate of contact angle θ;
+// `cfl` sets how far the band reaches beyond the particles (ceil(cfl) + 3 voxels).
+std::string hoveringDropScene(double theta, double gapVoxels, double cfl) {
     const double dx = 1e-4, r = 5e-4, cy = gapVoxels * dx + r;
     return fmt::format(R"(
 domain: {{min: [0, -0.0003, 0], max: [0.0008, {1}, 0.0008], dx: {2}, walls: free_slip}}
@@ -218,46 +219,64 @@ fluid:
     - sphere: {{center: [0, {3}, 0], radius: {4}}}
 colliders:
   - box: {{min: [-0.001, -0.001, -0.001], max: [0.002, 0.0, 0.002], contact_angle: {0}}}
+solver: {{cfl: {5}}}
 )",
-                       theta, cy + r + 3 * dx, dx, cy, r);
+                       theta, cy + r + 3 * dx, dx, cy, r, cfl);
 }
 
 TEST(ContactAngleStage, ReadsAirInTheWallBeneathADropThatDoesNotTouchIt) {
-    // The stage sweeps φf only near the solids (contact_angle.cpp). A drop 2 voxels above
-    // the plate is inside that region: the wall's first voxel row beneath it must read
-    // air (Algorithm 1 there: φf(wall) + cos θ φs ≥ 2 dx − ½ dx cos θ > 0). 6 voxels up,
-    // the band reaches the plate but no surface is within the stage's reach; 20 voxels up
-    // the band does not reach it at all: the wetted φf is the particle φf (an empty
-    // region must not leave unswept values behind). Every solid voxel's value is finite
-    // and within the stage's clamp, (⌈depth⌉ + 2) voxels.
+    // The stage sweeps φf only within 6 voxels of the band's voxels near a solid
+    // (contact_angle.cpp) and clamps the solid voxels to ±6 dx. (1) A drop 2 voxels above
+    // the plate: the band reaches into the plate, and the surface is inside the swept
+    // region. Its wall row must read air, and beneath the drop (within 4 voxels of it) at
+    // its distance to the drop, |x − c| − R, within ½ voxel (the seeding, the averaged
+    // spheres and a first-order sweep; measured 0.44 at θ 45° and 90°): the drop touches
+    // nothing, so nothing is continued. (2) 12 voxels above with cfl 10: the
+    // band (13 voxels beyond the particles) reaches into the plate, but no surface is
+    // within the region, so the sweeps have nothing to start from: every solid voxel must
+    // read air at the clamp, not FastSweeping's unswept FLT_MAX. (3) 20 voxels above at
+    // cfl 1 the band does not reach the plate: the wetted φf is the particle φf.
+    struct Case { double gap, cfl; };
     for (const double theta : {45.0, 90.0}) {
-        for (const double gap : {2.0, 6.0, 20.0}) {
-            Simulation sim(test::sceneFrom(hoveringDropScene(theta, gap)));
+        for (const Case c : {Case{2, 1}, Case{12, 10}, Case{20, 1}}) {
+            Simulation sim(test::sceneFrom(hoveringDropScene(theta, c.gap, c.cfl)));
             const double dx = sim.geometry().dx();
             const double limit = (4 + 2) * dx;
-            int wallRow = 0, airInWallRow = 0, solid = 0, bounded = 0, changed = 0;
+            int solid = 0, wallRow = 0, airInWallRow = 0, atClamp = 0, changed = 0;
+            double worst = 0;  // |wetted − distance to the drop| in the wall row, voxels
+            const openvdb::Vec3d centre(0, c.gap * dx + 5e-4, 0);
             auto a = sim.fluidSdf().getConstAccessor();
             for (auto it = sim.wettedFluidSdf().cbeginValueOn(); it; ++it) {
-                const openvdb::Coord c = it.getCoord();
-                const double phiS = sim.solids().phi(sim.geometry().cellCenter(c));
+                const openvdb::Coord v = it.getCoord();
+                const double phiS = sim.solids().phi(sim.geometry().cellCenter(v));
                 if (phiS > 0) continue;
                 ++solid;
-                if (std::isfinite(*it) && std::abs(*it) <= limit + 1e-9) ++bounded;
-                if (*it != a.getValue(c)) ++changed;
-                if (phiS > -dx && sim.geometry().insideDomain(c)) {
+                if (std::abs(*it - limit) < 1e-6 * dx) ++atClamp;
+                if (*it != a.getValue(v)) ++changed;
+                if (phiS > -dx && sim.geometry().insideDomain(v)) {
                     ++wallRow;
                     if (*it > 0) ++airInWallRow;
+                    const double drop = (sim.geometry().cellCenter(v) - centre).length() - 5e-4;
+                    if (drop < 4 * dx) worst = std::max(worst, std::abs(*it - drop) / dx);
                 }
             }
-            std::printf("hovering drop, theta %.0f, gap %.0f voxels: %d solid voxels (%d in the "
-                        "wall row, %d of them air), %d changed from the particle SDF\n",
-                        theta, gap, solid, wallRow, airInWallRow, changed);
-            EXPECT_EQ(bounded, solid) << "θ " << theta << ", gap " << gap;
-            EXPECT_EQ(airInWallRow, wallRow) << "θ " << theta << ", gap " << gap;
-            if (gap == 2.0) EXPECT_GT(wallRow, 20) << "θ " << theta;
-            if (gap == 20.0) EXPECT_EQ(changed, 0) << "θ " << theta;
+            std::printf("hovering drop, theta %.0f, gap %.0f voxels, cfl %.0f: %d solid voxels "
+                        "(%d in the wall row, %d of them air; worst |wetted - distance to the drop| "
+                        "there %.3f voxel), %d at the clamp, %d changed\n",
+                        theta, c.gap, c.cfl, solid, wallRow, airInWallRow, worst, atClamp, changed);
+            if (c.gap == 2) {
+                EXPECT_GT(wallRow, 20) << "θ " << theta;
+                EXPECT_EQ(airInWallRow, wallRow) << "θ " << theta;
+                EXPECT_LT(worst, 0.5) << "θ " << theta;
+            } else if (c.gap == 12) {
+                EXPECT_GT(solid, 20) << "θ " << theta;
+                EXPECT_EQ(atClamp, solid) << "θ " << theta;
+            } else {
+                EXPECT_EQ(solid, 0) << "θ " << theta;
+                EXPECT_EQ(changed, 0) << "θ " << theta;
+            }
             sim.substep(sim.nextTimeStep(1.0));  // and the substep runs on it
-            EXPECT_TRUE(std::isfinite(sim.kineticEnergy())) << "θ " << theta << ", gap " << gap;
+            EXPECT_TRUE(std::isfinite(sim.kineticEnergy())) << "θ " << theta << ", gap " << c.gap;
         }
     }
 }

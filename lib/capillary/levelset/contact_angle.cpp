@@ -42,9 +42,11 @@ openvdb::FloatGrid::Ptr solidDistanceNear(const GridGeometry& g, const SolidSet&
 // and writes, since a solid voxel's redistanced value depends only on φf within its own
 // distance of the surface. Sweeping the whole band walked the liquid's surface far from
 // any wall too (a drop at 32 voxels per radius: the stage 123 → 79 ms a substep with the
-// clip, the results equal to 5e-6 voxel; docs/performance.md). The clipped
-// voxels turn inactive and keep their values, which give the sweeps the sign beyond the
-// edge and the seeds' crossings there.
+// clip, the results equal to 5e-6 voxel; docs/performance.md). What the clip disturbs
+// lies at the region's edge, `margin` voxels from every phiS voxel: leaves outside the
+// region are dropped (reading φf's positive background, air, even inside the liquid),
+// and the sweeps' seeds there read the clipped neighbours' ±FLT_MAX. A sweep carries
+// those at least `margin`·dx, and the write-back clamps to that distance.
 openvdb::FloatGrid::Ptr fluidNearSolids(const openvdb::FloatGrid& phiF,
                                         const openvdb::FloatGrid& phiS, int margin) {
     using namespace openvdb;
@@ -76,10 +78,11 @@ openvdb::FloatGrid::Ptr extrapolateContactAngle(const GridGeometry& g,
     const int reachVoxels = int(std::ceil(params.depthVoxels)) + 1;
     const int margin = reachVoxels + 1;
     const FloatGrid::Ptr near = fluidNearSolids(phiF, *phiS, margin);
-    FloatGrid::Ptr particles = tools::dilateSdf(*near, reachVoxels, tools::NN_FACE_EDGE_VERTEX,
-                                                /*nIter=*/1,
-                                                tools::FastSweepingDomain::SWEEP_GREATER_THAN_ISOVALUE);
-    if (!particles) particles = near;
+    // (With no surface near the solids the sweeps do not run and leave ±FLT_MAX: Algorithm 1
+    // skips those voxels, and the write-back clamps them to air or liquid by sign.)
+    const FloatGrid::Ptr particles = tools::dilateSdf(
+        *near, reachVoxels, tools::NN_FACE_EDGE_VERTEX, /*nIter=*/1,
+        tools::FastSweepingDomain::SWEEP_GREATER_THAN_ISOVALUE);
     FloatGrid::Ptr wet = particles->deepCopy();
     wet->tree().topologyUnion(phiS->tree());
 
@@ -148,9 +151,11 @@ openvdb::FloatGrid::Ptr extrapolateContactAngle(const GridGeometry& g,
     out.foreach([&](FloatTree::LeafNodeType& leaf, size_t) {
         auto s = phiS->getConstAccessor();
         auto w = wet->getConstAccessor();
-        for (auto it = leaf.beginValueOn(); it; ++it)
-            if (s.isValueOn(it.getCoord()))
-                it.setValue(std::clamp(w.getValue(it.getCoord()), -limit, limit));
+        for (auto it = leaf.beginValueOn(); it; ++it) {
+            if (!s.isValueOn(it.getCoord())) continue;
+            const float v = w.getValue(it.getCoord());  // NaN: keep φf's side, at the clamp
+            it.setValue(std::isnan(v) ? (*it < 0.f ? -limit : limit) : std::clamp(v, -limit, limit));
+        }
     });
     wet = result;
     wet->setTransform(g.transform());

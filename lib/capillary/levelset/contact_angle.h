@@ -98,8 +98,9 @@ inline double contactAngleExtrapolation(double phiS, double theta, double phiFAt
 // Stage 4 over the band: φf extended into the solids that have a contact angle,
 // redistanced and smoothed near them. Returns a new level set (same transform, a band
 // covering φf's and the band's solid voxels); φf itself is not changed. The sweeps run
-// on φf within ⌈depth⌉ + 2 voxels of the solids only, and a solid voxel farther than
-// that from the surface reads ±(⌈depth⌉ + 2)·dx.
+// on φf within ⌈depth⌉ + 2 voxels of the band's voxels within smoothingBand of a solid
+// (any solid, with a contact angle or not), and the solid voxels' values are clamped to
+// ±(⌈depth⌉ + 2)·dx.
 openvdb::FloatGrid::Ptr extrapolateContactAngle(const GridGeometry& g,
                                                 const openvdb::FloatGrid& phiF,
                                                 const SolidSet& solids,
