@@ -22,10 +22,12 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 namespace capillary {
 namespace {
@@ -45,6 +47,18 @@ double flatTopHeight(double theta) { return 2 * kCapillaryLength * std::sin(0.5 
 // the half cross-section ∫ y dx.
 struct Ridge {
     double height = 0, halfWidth = 0, halfArea = 0;  // m, m, m²
+    std::vector<std::array<double, 2>> profile;      // (x, y) from the apex to the plate
+
+    // The surface's height at x (m; 0 beyond the edge), linear between the RK4 steps.
+    double heightAt(double x) const {
+        const auto it = std::lower_bound(profile.begin(), profile.end(), x,
+                                         [](const std::array<double, 2>& p, double v) { return p[0] < v; });
+        if (it == profile.end()) return 0;
+        if (it == profile.begin()) return (*it)[1];
+        const auto& a = *(it - 1);
+        const auto& b = *it;
+        return a[1] + (b[1] - a[1]) * (x - a[0]) / (b[0] - a[0]);
+    }
 };
 
 Ridge ridgeWithApexCurvature(double theta, double kappa0) {
@@ -59,14 +73,20 @@ Ridge ridgeWithApexCurvature(double theta, double kappa0) {
         return a;
     };
     State s{0, H, 0, 0};
+    Ridge r;
+    r.profile.push_back({0, H});
     const double ds = kCapillaryLength / 2000;
     for (int i = 0; i < 2000 * 100 && s[2] < theta; ++i) {
         const State k1 = rate(s), k2 = rate(plus(s, k1, ds / 2)), k3 = rate(plus(s, k2, ds / 2)),
                     k4 = rate(plus(s, k3, ds));
         for (int j = 0; j < 4; ++j)
             s[size_t(j)] += ds / 6 * (k1[size_t(j)] + 2 * k2[size_t(j)] + 2 * k3[size_t(j)] + k4[size_t(j)]);
+        r.profile.push_back({s[0], s[1]});
     }
-    return {H, s[0], s[3]};
+    r.height = H;
+    r.halfWidth = s[0];
+    r.halfArea = s[3];
+    return r;
 }
 
 // The ridge at rest of half cross-section `halfArea` (m²): bisection on log κ0 (the area
@@ -91,6 +111,14 @@ TEST(PuddleReference, WideRidgeStandsAtTwiceTheCapillaryLengthTimesSinHalfTheta)
         EXPECT_NEAR(r.height, H, 1e-4 * H) << theta;
         EXPECT_NEAR(r.halfArea, area, 1e-6 * area) << theta;
         EXPECT_NEAR(r.halfWidth, (area + lc * lc * std::sin(theta * kDeg)) / H, 1e-3 * lc) << theta;
+        // The profile the simulated top is read against: from the apex to the plate, its
+        // area the ridge's.
+        double integral = 0;
+        const int n = 20000;
+        for (int i = 0; i < n; ++i) integral += r.heightAt((i + 0.5) * r.halfWidth / n) * r.halfWidth / n;
+        EXPECT_NEAR(r.heightAt(0), r.height, 1e-12) << theta;
+        EXPECT_NEAR(r.heightAt(r.halfWidth), 0, 1e-3 * H) << theta;
+        EXPECT_NEAR(integral, area, 1e-4 * area) << theta;
     }
     // A narrow ridge (half-width ~ l_c / 2) is a circular arc: its top stands lower.
     const Ridge narrow = ridgeOfArea(45 * kDeg, 0.05 * kCapillaryLength * kCapillaryLength);
@@ -104,18 +132,32 @@ TEST(PuddleReference, WideRidgeStandsAtTwiceTheCapillaryLengthTimesSinHalfTheta)
 // line then creeps across: 5 mm/s at 45 ms, the top still 2.7% high), released on the
 // plate at θ, to `end`; the mean over the last `window` seconds.
 struct PuddleRun {
-    double theta = 0, dx = 0;
+    double theta = 0, dx = 0, halfArea = 0;  // deg, m, m² (the level set's at the start)
+    std::vector<double> columns;             // x (m) of the cell columns the top is read on
     double height = 0, edge = 0;  // m: mean top over x < half the width; the edge ½ voxel up
-    double reference = 0, referenceEdge = 0, flatTop = 0;
+    double reference = 0, referenceEdge = 0, flatTop = 0;  // the ridge's, over the same columns
+    double angle = 0;  // deg: the angle whose ridge of this area has the measured top
     double volumeDrift = 0, particleLoss = 0;
     double windowVolume = 0;  // the level set's mean volume over the window / at the start, − 1
     double wallSeconds = 0;
 };
 
-// The angle the puddle's top says the edge holds: H ∝ sin(θ/2) (the finite width's
-// correction, 0.43–0.49% for 30°–90°, is the reference's and cancels).
+// The ridge's mean height over the cell columns at x ∈ `columns`.
+double meanHeightOver(const Ridge& ridge, const std::vector<double>& columns) {
+    double sum = 0;
+    for (double x : columns) sum += ridge.heightAt(x);
+    return sum / double(columns.size());
+}
+
+// The angle the puddle's top says its edge holds: the θ whose ridge of the same area
+// stands, over the same columns, at the measured height (bisection; the height grows with θ).
 double angleUnderLoad(const PuddleRun& r) {
-    return 2 * std::asin(std::sin(0.5 * r.theta * kDeg) * r.height / r.reference) / kDeg;
+    double lo = std::max(1.0, r.theta - 30), hi = std::min(179.0, r.theta + 30);
+    for (int i = 0; i < 24; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (meanHeightOver(ridgeOfArea(mid * kDeg, r.halfArea), r.columns) < r.height ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
 }
 
 // The edge: the φf crossing along the first cell row above the plate (z-mean), half a
@@ -201,32 +243,38 @@ colliders:
     r.height /= samples;
     r.edge /= samples;
     r.windowVolume /= samples;
-    const Ridge ref = ridgeOfArea(theta, v0 / depth);  // the level set's cross-section at the start
-    r.reference = ref.height;
+    r.halfArea = v0 / depth;  // the level set's cross-section at the start
+    for (int i = 0; g.cellCenter(openvdb::Coord(i, 0, 0))[0] < 0.5 * kHalfWidth; ++i)
+        r.columns.push_back(g.cellCenter(openvdb::Coord(i, 0, 0))[0]);
+    const Ridge ref = ridgeOfArea(theta, r.halfArea);
+    r.reference = meanHeightOver(ref, r.columns);
+    r.angle = angleUnderLoad(r);
     r.referenceEdge = ref.halfWidth - 0.5 * dx / std::tan(theta);  // the ridge half a voxel up
     r.flatTop = flatTopHeight(theta);
     r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("puddle theta %.0f deg, l_c/dx %.0f, mu %g Pa s: top %.4f mm over the last %.0f ms "
-                "(the ridge of its area %.4f mm, %+.2f%%: the edge holds %.2f deg; flat top %.4f mm), "
+    std::printf("puddle theta %.0f deg, l_c/dx %.0f, mu %g Pa s: top (x < %.1f mm) %.4f mm over the last "
+                "%.0f ms (the ridge of its area there %.4f mm, %+.2f%%: the edge holds %.2f deg; apex %.4f mm, "
+                "flat top %.4f mm), "
                 "edge half a voxel up %.3f mm (ridge %.3f mm), level-set volume %+.2f%% over the "
                 "window (largest drift %.2f%%), particles lost %.2f%%, wall %.0f s\n",
-                thetaDeg, cellsPerLength, viscosity, r.height * 1e3, window * 1e3, r.reference * 1e3,
-                100 * (r.height / r.reference - 1), angleUnderLoad(r), r.flatTop * 1e3, r.edge * 1e3,
+                thetaDeg, cellsPerLength, viscosity, 0.5 * kHalfWidth * 1e3, r.height * 1e3, window * 1e3,
+                r.reference * 1e3, 100 * (r.height / r.reference - 1), r.angle, ref.height * 1e3,
+                r.flatTop * 1e3, r.edge * 1e3,
                 r.referenceEdge * 1e3, 100 * r.windowVolume, 100 * r.volumeDrift, 100 * r.particleLoss,
                 r.wallSeconds);
     return r;
 }
 
-// 45° at l_c/dx = 5 (H = 3.8 voxels), μ 0.02 Pa s, 100 ms, the mean over 60–100 ms.
-// Measured 2026-12-18 (6013675): top 0.7846 mm against the ridge's 0.7555 mm (+3.8%: the
-// edge holds 46.8°), its edge half a voxel up 4.46 mm against 4.83 (1.8 voxels in), level-set
-// drift 2.6%, none lost, 178 s wall on the loaded machine. At l_c/dx = 10 (the study):
-// receding 42.4° (μ 0.02; the edge stalls 0.17 mm out) and 43.7° (μ 0.005), advancing
-// 44.7° and still creeping at 150 ms; 90° 87.0° at 5, 85.7° at 10 (docs/validation.md,
-// "A puddle under gravity"). Asserted: the angle within 3° (the top within ~6%).
+// 45° at l_c/dx = 8 (H = 6.1 voxels), μ 0.02 Pa s, 100 ms, the mean over 60–100 ms.
+// Measured 2026-12-18 (6013675): top 0.7205 mm against the ridge's 0.7421 mm over the same
+// columns (−2.9%: the edge holds 43.44°), its edge half a voxel up 5.008 mm against 4.894
+// (0.9 voxel out: the receding line stalls), level-set drift 0.51%, 0.02% lost, 245 s
+// wall on the loaded machine. The same receding puddle at 5 reads 48.1° (3.8 voxels tall),
+// at 10 43.0° (44.5° at μ 0.005; advancing 45.1°); 90° 88.1° at 5, 86.8° at 10
+// (docs/validation.md, "A puddle under gravity"). Asserted: the angle within 3°.
 TEST(Puddle, FortyFiveDegreeRidgeHoldsItsAngleUnderItsWeight) {
-    const PuddleRun r = relaxPuddle(45, 5, 0.1, 0.04, 0.02);
-    EXPECT_NEAR(angleUnderLoad(r), 45.0, 3.0);
+    const PuddleRun r = relaxPuddle(45, 8, 0.1, 0.04, 0.02);
+    EXPECT_NEAR(r.angle, 45.0, 3.0);
     EXPECT_LT(r.particleLoss, 0.01);
     EXPECT_LT(r.volumeDrift, 0.05);
 }
