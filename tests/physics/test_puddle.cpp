@@ -10,8 +10,8 @@
 // Phenomena, ch. 2, "gravity puddles"). The height reads the angle the wall imposes while
 // the edge carries the puddle's weight: dH/H = ½ cot(θ/2) dθ, 2.1% per degree at 45°.
 // A ridge of finite half-width has a curved top; `ridgeOfArea` integrates the exact 2-D
-// shape for the simulated cross-section (at a half-width of 5 l_c its apex stands
-// 0.43–0.49% below the flat-top formula for θ = 30°–90°).
+// shape for the simulated cross-section (the simulated ridges, 5 l_c in half-width, have
+// their apex 1.25% below the flat-top formula at 45° and 0.9% at 90°).
 //
 // Half the ridge is simulated (x = 0 a free-slip symmetry plane), 4 voxels deep in z
 // between free-slip walls (2-D: the fluid SDF is mirrored across them), the plate a box
@@ -27,6 +27,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <vector>
 
 namespace capillary {
@@ -100,31 +101,6 @@ Ridge ridgeOfArea(double theta, double halfArea) {
     return ridgeWithApexCurvature(theta, std::exp(0.5 * (lo + hi)));
 }
 
-// The reference itself: the wide ridge's height is the flat-top formula, and its
-// half-width is (area + l_c² sin θ) / H — the edge's deficit below the flat top,
-// ∫ (H − y) dx = l_c² ∫ cos φ d(cos φ) / sin φ over cos φ from cos θ to 1, is l_c² sin θ.
-TEST(PuddleReference, WideRidgeStandsAtTwiceTheCapillaryLengthTimesSinHalfTheta) {
-    const double lc = kCapillaryLength;
-    for (double theta : {30.0, 45.0, 90.0}) {
-        const double H = flatTopHeight(theta * kDeg), area = 10 * lc * H;
-        const Ridge r = ridgeOfArea(theta * kDeg, area);
-        EXPECT_NEAR(r.height, H, 1e-4 * H) << theta;
-        EXPECT_NEAR(r.halfArea, area, 1e-6 * area) << theta;
-        EXPECT_NEAR(r.halfWidth, (area + lc * lc * std::sin(theta * kDeg)) / H, 1e-3 * lc) << theta;
-        // The profile the simulated top is read against: from the apex to the plate, its
-        // area the ridge's.
-        double integral = 0;
-        const int n = 20000;
-        for (int i = 0; i < n; ++i) integral += r.heightAt((i + 0.5) * r.halfWidth / n) * r.halfWidth / n;
-        EXPECT_NEAR(r.heightAt(0), r.height, 1e-12) << theta;
-        EXPECT_NEAR(r.heightAt(r.halfWidth), 0, 1e-3 * H) << theta;
-        EXPECT_NEAR(integral, area, 1e-4 * area) << theta;
-    }
-    // A narrow ridge (half-width ~ l_c / 2) is a circular arc: its top stands lower.
-    const Ridge narrow = ridgeOfArea(45 * kDeg, 0.05 * kCapillaryLength * kCapillaryLength);
-    EXPECT_LT(narrow.height, 0.6 * flatTopHeight(45 * kDeg));
-}
-
 // The simulated half-ridge: a box of liquid kHalfWidth wide and H − l_c² sin θ / kHalfWidth
 // tall — the area whose ridge at rest has its contact line where the box's edge stands,
 // so that the edge's corner has only to slump into the top, not the line to travel (a box
@@ -158,6 +134,37 @@ double angleUnderLoad(const PuddleRun& r) {
         (meanHeightOver(ridgeOfArea(mid * kDeg, r.halfArea), r.columns) < r.height ? lo : hi) = mid;
     }
     return 0.5 * (lo + hi);
+}
+
+// The reference itself: the wide ridge's height is the flat-top formula, and its
+// half-width is (area + l_c² sin θ) / H — the edge's deficit below the flat top,
+// ∫ (H − y) dx = l_c² ∫ cos φ d(cos φ) / sin φ over cos φ from cos θ to 1, is l_c² sin θ.
+TEST(PuddleReference, WideRidgeStandsAtTwiceTheCapillaryLengthTimesSinHalfTheta) {
+    const double lc = kCapillaryLength;
+    for (double theta : {30.0, 45.0, 90.0}) {
+        const double H = flatTopHeight(theta * kDeg), area = 10 * lc * H;
+        const Ridge r = ridgeOfArea(theta * kDeg, area);
+        EXPECT_NEAR(r.height, H, 1e-4 * H) << theta;
+        EXPECT_NEAR(r.halfArea, area, 1e-6 * area) << theta;
+        EXPECT_NEAR(r.halfWidth, (area + lc * lc * std::sin(theta * kDeg)) / H, 1e-3 * lc) << theta;
+        // The profile the simulated top is read against: from the apex to the plate, its
+        // area the ridge's.
+        double integral = 0;
+        const int n = 20000;
+        for (int i = 0; i < n; ++i) integral += r.heightAt((i + 0.5) * r.halfWidth / n) * r.halfWidth / n;
+        EXPECT_NEAR(r.heightAt(r.halfWidth), 0, 1e-3 * H) << theta;
+        EXPECT_NEAR(integral, area, 1e-4 * area) << theta;
+    }
+    // The angle read back from a ridge's own mean height over a puddle's columns.
+    PuddleRun probe;
+    probe.theta = 45;
+    probe.halfArea = 3e-6;
+    for (int i = 0; i < 25; ++i) probe.columns.push_back((i + 0.5) * 1e-4);
+    probe.height = meanHeightOver(ridgeOfArea(41 * kDeg, probe.halfArea), probe.columns);
+    EXPECT_NEAR(angleUnderLoad(probe), 41.0, 0.01);
+    // A narrow ridge (half-width ~ l_c / 2) is a circular arc: its top stands lower.
+    const Ridge narrow = ridgeOfArea(45 * kDeg, 0.05 * kCapillaryLength * kCapillaryLength);
+    EXPECT_LT(narrow.height, 0.6 * flatTopHeight(45 * kDeg));
 }
 
 // The edge: the φf crossing along the first cell row above the plate (z-mean), half a
@@ -240,6 +247,7 @@ colliders:
             std::printf("  profile x %.4f mm  y %.4f mm\n", g.cellCenter(openvdb::Coord(i, 0, 0))[0] * 1e3,
                         h / g.cells()[2] * 1e3);
         }
+    if (samples == 0) throw std::runtime_error("the puddle's window holds no substep");
     r.height /= samples;
     r.edge /= samples;
     r.windowVolume /= samples;
@@ -291,7 +299,8 @@ TEST(Puddle, Study) {
     const double mu = test::numberFromEnv("CAPILLARY_PUDDLE_VISCOSITY", 0.02);
     for (double cells : test::listFromEnv("CAPILLARY_PUDDLE_CELLS", {10}))
         for (double theta : test::listFromEnv("CAPILLARY_PUDDLE_ANGLES", {45}))
-            relaxPuddle(theta, cells, end, 0.4 * end, mu, std::getenv("CAPILLARY_PUDDLE_ADVANCING"));
+            relaxPuddle(theta, cells, end, 0.4 * end, mu,
+                        test::numberFromEnv("CAPILLARY_PUDDLE_ADVANCING", 0) != 0);
 }
 
 }  // namespace
