@@ -91,7 +91,8 @@ colliders:
 // Measured 2026-12-18 with the ghosts' shear corrected for the meniscus's curvature
 // (levelset/fluid_sdf.h, δ = ½ voxel) and stage 4 written back into the solid only: 10
 // cells settled from 50 ms on at 1.030–1.046 mm, the 80–160 ms mean 1.035 mm, −0.3% (the
-// issue's 5%); 5 cells the 125–250 ms mean 1.025 mm, −1.2% (END 0.25). With δ 0.3 and the
+// issue's 5%); 5 cells the 125–250 ms mean 1.025 mm, −1.2% (END 0.25); 20 cells (6013675,
+// END 0.16, 112 minutes shared) 1.038 mm, −0.0%. With δ 0.3 and the
 // write-back into the liquid beside the wall +0.9% and −0.4%; before the correction
 // +3.1% and +16.2% (the meniscus too
 // wetting, test_slot_meniscus.cpp); +6.4% at 10 before the curvature fit's quartic,
