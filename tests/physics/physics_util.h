@@ -40,6 +40,23 @@ inline double surfaceHeightInColumn(const Simulation& sim, int i, int k) {
     return std::nan("");
 }
 
+// Mean surface height (m) over the cell columns with centres in [x0, x1], from the
+// highest φf crossing of each column (the liquid below it).
+inline double meanSurfaceHeight(const Simulation& sim, double x0, double x1) {
+    const GridGeometry& g = sim.geometry();
+    double sum = 0;
+    int n = 0;
+    for (int i = 0; i < g.cells()[0]; ++i) {
+        const double x = g.cellCenter(openvdb::Coord(i, 0, 0))[0];
+        if (x < x0 || x > x1) continue;
+        for (int k = 0; k < g.cells()[2]; ++k) {
+            const double h = surfaceHeightInColumn(sim, i, k);
+            if (std::isfinite(h)) sum += h, ++n;
+        }
+    }
+    return n ? sum / n : std::nan("");
+}
+
 inline openvdb::Vec3d particleCentroid(const Particles& p) {
     openvdb::Vec3d c(0.0);
     for (const auto& x : p.position) c += openvdb::Vec3d(x);

@@ -22,22 +22,6 @@ constexpr double kSigma = 0.072, kRho = 1000, kG = 98.1;
 
 struct Rise { double column = 0, outside = 0; };
 
-// Mean surface height (m) over the cell columns with centres in [x0, x1], from the
-// highest φf crossing of each column (the liquid below it).
-double meanSurfaceHeight(const Simulation& sim, double x0, double x1) {
-    const GridGeometry& g = sim.geometry();
-    double sum = 0;
-    int n = 0;
-    for (int i = 0; i < g.cells()[0]; ++i) {
-        const double x = g.cellCenter(openvdb::Coord(i, 0, 0))[0];
-        if (x < x0 || x > x1) continue;
-        for (int k = 0; k < g.cells()[2]; ++k) {
-            const double h = test::surfaceHeightInColumn(sim, i, k);
-            if (std::isfinite(h)) sum += h, ++n;
-        }
-    }
-    return n ? sum / n : std::nan("");
-}
 
 Rise riseBetweenPlates(double theta, double gap, double cellsAcrossGap, double viscosity, double end,
                        double window) {
@@ -65,8 +49,8 @@ colliders:
     int n = 0;
     double nextPrint = 0;
     test::runUntil(sim, end, [&](const SubstepStats& s) {
-        const double column = meanSurfaceHeight(sim, 0, half);
-        const double outside = meanSurfaceHeight(sim, width - 0.0015, width);
+        const double column = test::meanSurfaceHeight(sim, 0, half);
+        const double outside = test::meanSurfaceHeight(sim, width - 0.0015, width);
         if (s.time >= nextPrint) {
             std::printf("  t %.3f  column %.3f mm  outside %.3f mm  rise %.3f mm\n", s.time,
                         column * 1e3, outside * 1e3, (column - outside) * 1e3);

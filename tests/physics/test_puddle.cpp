@@ -211,6 +211,9 @@ colliders:
     Simulation sim(test::sceneFrom(yaml));
     const double v0 = sim.fluidVolume(), n0 = double(sim.particles().size());
     const GridGeometry& g = sim.geometry();
+    // The top is read on the columns with centres short of half the width (a quarter voxel
+    // inside it, so that no centre sits on the bound).
+    const double topReach = 0.5 * kHalfWidth - 0.25 * dx;
     PuddleRun r;
     r.theta = thetaDeg;
     r.dx = dx;
@@ -221,14 +224,7 @@ colliders:
         r.particleLoss = std::max(r.particleLoss, 1 - double(s.particles) / n0);
         const bool sample = s.time >= end - window;
         if (!sample && s.time < nextPrint) return;
-        double top = 0;
-        int n = 0;
-        for (int i = 0; g.cellCenter(openvdb::Coord(i, 0, 0))[0] < 0.5 * kHalfWidth; ++i)
-            for (int k = 0; k < g.cells()[2]; ++k) {
-                const double h = test::surfaceHeightInColumn(sim, i, k);
-                if (std::isfinite(h)) top += h, ++n;
-            }
-        top /= n;
+        const double top = test::meanSurfaceHeight(sim, 0, topReach);
         const double edge = contactLine(sim);
         if (s.time >= nextPrint) {
             std::printf("  t %.3f  top %.4f mm  edge %.3f mm\n", s.time, top * 1e3, edge * 1e3);
@@ -252,8 +248,8 @@ colliders:
     r.edge /= samples;
     r.windowVolume /= samples;
     r.halfArea = v0 / depth;  // the level set's cross-section at the start
-    for (int i = 0; g.cellCenter(openvdb::Coord(i, 0, 0))[0] < 0.5 * kHalfWidth; ++i)
-        r.columns.push_back(g.cellCenter(openvdb::Coord(i, 0, 0))[0]);
+    for (int i = 0; g.cellCenter(openvdb::Coord(i, 0, 0))[0] <= topReach; ++i)
+        r.columns.push_back(g.cellCenter(openvdb::Coord(i, 0, 0))[0]);  // meanSurfaceHeight's
     const Ridge ref = ridgeOfArea(theta, r.halfArea);
     r.reference = meanHeightOver(ref, r.columns);
     r.angle = angleUnderLoad(r);
