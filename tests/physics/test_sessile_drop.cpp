@@ -164,24 +164,16 @@ void runStable(double theta, int maxPerCell, double lossBound, double volumeRead
 }
 
 // The film: the inviscid sub-voxel film (611 particles, 0.46 voxel thick once spread)
-// reaches the far walls by 10 ms and sloshes at up to ~1 m/s, heaping; reseeding's
-// thinning of cells crowded past max_particles_per_cell then deletes liquid in bursts.
-// With 64 per cell (as the 10 m/s sweep, test_contact_sweep.cpp) nothing is thinned,
-// so "particles lost < 3%" says that no particle leaves otherwise (domain, solids) and
-// the stability bounds are the test (measured 2026-12-17: KE max 1.55e-8 J, none lost,
-// level-set reading +219%). The default cap's loss is the disabled test below.
-TEST(SessileDrop, FullWettingFilmStaysBoundedForTwoThousandSubsteps) { runStable(0, 64, 0.03, 3.0); }
+// reaches the far walls by 10 ms and sloshes at up to ~1 m/s, heaping; reseeding thins
+// the cells the heap crowds past max_particles_per_cell (16, the default), and that
+// deletion is what the "volume within 3%" bounds here (the particles are the
+// mass). Measured 2026-12-23 (1a4a97c) over three lattices, R0/dx = 6 and dx × 0.97,
+// × 1.03: lost 0.98%, 0.30%, 0.91% (5 crowded cells in 2000 substeps at 6, every one in
+// the layer on the plate), KE max 1.67e-8, 1.59e-8, 1.48e-8 J, level-set reading +228%,
+// +220%, +245%. (2026-12-17, before the ghosts' shear was corrected for the surface's
+// curvature: 14.7%, 7.4%, 16.0% — this test then set 64 per cell; with 64 none is lost.)
+TEST(SessileDrop, FullWettingFilmStaysBoundedForTwoThousandSubsteps) { runStable(0, 16, 0.03, 3.0); }
 TEST(SessileDrop, NeutralWallStaysBoundedForTwoThousandSubsteps) { runStable(90, 16, 0.03, 0.12); }
-
-// The film at the default cap (16): the thinning deletes the heap's excess, and how much
-// is chaotic at 611 particles. Measured 2026-12-17 over three lattices (R0/dx = 6 and
-// dx × 0.97, × 1.03): 14.7%, 7.4%, 16.0% lost with the free-slip ghost in the solids;
-// 1.64%, 18.2%, 3.09% with the linear continuation it replaced (which passed at R0/dx = 6
-// only). Disabled until crowded cells are resolved without deleting liquid (README,
-// limitations) — the fix is in the library, not in this bound.
-TEST(SessileDrop, DISABLED_FullWettingFilmKeepsItsMassAtTheDefaultParticleCap) {
-    runStable(0, 16, 0.03, 3.0);
-}
 
 // Low angles, where the inviscid drop rocks hardest, with the rocking damped (relax()
 // above): θ = 45° at R0/dx = 8, μ = 0.02 Pa·s, 30 ms, the mean over the last 10 ms.
