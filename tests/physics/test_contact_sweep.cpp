@@ -142,8 +142,7 @@ constexpr double kSpeedBound = 30;
 
 // max_particles_per_cell 64, as the thin-plate sweep of test_moving_colliders.cpp: with
 // the default 16 the reseeding thins crowded cells and deletes liquid (the disabled test
-// below; likely the blade's push-out packing the particles it meets against its face,
-// not located). With 64 nothing is
+// below). With 64 nothing is
 // removed, so "volume within 3%" here says only that no particle is lost otherwise (out of
 // the domain or inside a solid); the level-set volume reading is no measure of a splash
 // (+1126% measured: spray under 2 voxels reads one voxel-radius sphere per particle).
@@ -165,12 +164,18 @@ TEST(ContactSweep, BladeAtTenMetresPerSecondThroughWettingDropStaysBounded) {
     EXPECT_EQ(r.inside, 0u);
 }
 
-// The same with the default max_particles_per_cell (16): the volume bound fails.
-// Measured (2026-12-13): particles lost 12.1% (30 of 248, every one removed by reseeding's
-// thinning of crowded cells, 18 of them within the first 1000 substeps), KE max 2.10e-5
-// J, max speed 17.1 m/s = 1.71 U, none inside a solid; 634 s wall (loaded). Disabled
-// until that is decided: the fix is in the library (where the particles crowd, or the
-// thinning), not in this test's bound.
+// The same with the default max_particles_per_cell (16): the volume bound fails
+// on one lattice of three. Measured 2026-12-23 (1a4a97c), R0/dx = 4 and dx × 0.97, × 1.03:
+// particles lost 0.81% (2 of 248 removed), 36.8% (100 of 272) and 0.00% (of 213), every
+// one by reseeding's thinning; KE max 2.11e-5, 2.06e-5, 2.14e-5 J, none inside a solid.
+// Where the cells crowd (dx × 0.97, each thinned cell logged): 92 of the 100 excess
+// particles in the cell layer one in from a domain wall, in the slow liquid (0.1–0.5 m/s)
+// the blade has thrown to the domain's end and corners, the same cells crowding again
+// every few substeps; φs ≥ 3 voxels there, one excess particle within half a voxel of a
+// solid, and 0.4% of the crowded cells' particles in the push-out's sheet — not the
+// blade packing particles against its face, as first guessed (2026-12-13: 12.1%).
+// Disabled until crowded cells are resolved without deleting liquid (README,
+// limitations): the fix is in the library, not in this test's bound.
 TEST(ContactSweep, DISABLED_DefaultParticleCapKeepsVolumeWithinThreePercent) {
     expectBounded(sweep(16));
 }
