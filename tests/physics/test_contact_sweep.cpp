@@ -142,10 +142,10 @@ constexpr double kSpeedBound = 30;
 
 // max_particles_per_cell 64, as the thin-plate sweep of test_moving_colliders.cpp: with
 // the default 16 the reseeding thins crowded cells and deletes liquid (the disabled test
-// below). With 64 nothing is
-// removed, so "volume within 3%" here says only that no particle is lost otherwise (out of
-// the domain or inside a solid); the level-set volume reading is no measure of a splash
-// (+1126% measured: spray under 2 voxels reads one voxel-radius sphere per particle).
+// below). With 64 nothing is removed, so "volume within 3%" here says only that no
+// particle is lost otherwise (out of the domain or inside a solid); the level-set volume
+// reading is no measure of a splash (+1126% measured: spray under 2 voxels reads one
+// voxel-radius sphere per particle).
 // Measured (2026-12-13, R0/dx = 4, 2000 substeps = 48.9 ms, 106 passes): KE max 2.11e-5 J
 // at substep 14 (the first strike; bound 2.24e-4 J), max speed 19.0 m/s = 1.90 U,
 // particles lost 0 of 248, no particle inside a solid after any substep; 209–305 s wall

@@ -141,9 +141,10 @@ TEST(SessileDrop, HundredTwentyDegreesContractsToItsCap) {
 // limitations); on the neutral wall it wanders by 6.4% over the 101 ms at this coarse
 // R0/dx = 6 (1.9% over 30 ms at 8), as the free static drop's does (docs/validation.md)
 // — bounded so that it cannot grow.
-void runStable(double theta, int maxPerCell, double lossBound, double volumeReadingBound) {
-    Simulation sim(test::sceneFrom(sessileScene(theta, 6),
-                                   {fmt::format("solver.max_particles_per_cell={}", maxPerCell)}));
+// At the scene defaults (max_particles_per_cell 16).
+void runStable(double theta, double volumeReadingBound) {
+    constexpr double kLossBound = 0.03;  // the "volume within 3%"
+    Simulation sim(test::sceneFrom(sessileScene(theta, 6)));
     const double v0 = sim.fluidVolume();
     const double n0 = double(sim.particles().size());
     const double plate = 0.0026 * 0.0026;
@@ -157,9 +158,9 @@ void runStable(double theta, int maxPerCell, double lossBound, double volumeRead
     });
     std::printf("theta %.0f deg, max %d particles per cell, 2000 substeps (%.1f ms): max KE %.3g J "
                 "(bound %.3g J), particles lost %.2f%%, largest level-set volume drift %.2f%%\n",
-                theta, maxPerCell, sim.time() * 1e3, keMax, bound, 100 * loss, 100 * drift);
+                theta, sim.scene().solver.maxParticlesPerCell, sim.time() * 1e3, keMax, bound, 100 * loss, 100 * drift);
     EXPECT_LT(keMax, bound);
-    EXPECT_LT(loss, lossBound);
+    EXPECT_LT(loss, kLossBound);
     EXPECT_LT(drift, volumeReadingBound);
 }
 
@@ -172,8 +173,8 @@ void runStable(double theta, int maxPerCell, double lossBound, double volumeRead
 // the layer on the plate), KE max 1.67e-8, 1.59e-8, 1.48e-8 J, level-set reading +228%,
 // +220%, +245%. (2026-12-17, before the ghosts' shear was corrected for the surface's
 // curvature: 14.7%, 7.4%, 16.0% — this test then set 64 per cell; with 64 none is lost.)
-TEST(SessileDrop, FullWettingFilmStaysBoundedForTwoThousandSubsteps) { runStable(0, 16, 0.03, 3.0); }
-TEST(SessileDrop, NeutralWallStaysBoundedForTwoThousandSubsteps) { runStable(90, 16, 0.03, 0.12); }
+TEST(SessileDrop, FullWettingFilmStaysBoundedForTwoThousandSubsteps) { runStable(0, 3.0); }
+TEST(SessileDrop, NeutralWallStaysBoundedForTwoThousandSubsteps) { runStable(90, 0.12); }
 
 // Low angles, where the inviscid drop rocks hardest, with the rocking damped (relax()
 // above): θ = 45° at R0/dx = 8, μ = 0.02 Pa·s, 30 ms, the mean over the last 10 ms.
