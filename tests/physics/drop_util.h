@@ -1,8 +1,9 @@
 // Helpers for the surface-tension tests: drops simulated as one octant.
 //
-// A drop centred on the domain's lower corner is cut by three domain walls. Walls are
-// free-slip solids and the fluid SDF is mirrored across them (levelset/fluid_sdf.h), so
-// they are exact symmetry planes: the octant is the whole drop at 1/8 of the cost.
+// A drop centred on the domain's lower corner is cut by three domain walls. The walls are
+// exact symmetry planes (the velocity's ghost, the particles' images, φf mirrored across
+// them; checked against the whole drop by test_symmetry_planes.cpp): the octant is the
+// whole drop, seeded mirror-symmetrically, at 1/8 of the cost.
 #pragma once
 
 #include "physics_util.h"

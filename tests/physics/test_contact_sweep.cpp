@@ -38,9 +38,9 @@ struct Sweep {
 };
 
 // The wiper with solver.max_particles_per_cell = maxPerCell (the default is 16).
-Sweep sweep(int maxPerCell) {
+Sweep sweep(int maxPerCell, double dxScale = 1) {
     const auto wall0 = std::chrono::steady_clock::now();
-    const double U = 10, theta = 45, dx = kR0 / 4;
+    const double U = 10, theta = 45, dx = dxScale * kR0 / 4;
     const double stroke = 0.0046, x0 = -0.0023;  // the blade's centre runs x0 … x0 + stroke
     const double halfVolume = M_PI * kR0 * kR0 * kR0 / 3;  // the half hemisphere, m³
     const double Rc = test::capSphereRadius(2 * halfVolume, theta * M_PI / 180);
@@ -164,10 +164,12 @@ TEST(ContactSweep, BladeAtTenMetresPerSecondThroughWettingDropStaysBounded) {
     EXPECT_EQ(r.inside, 0u);
 }
 
-// The same with the default max_particles_per_cell (16): the volume bound fails
-// on one lattice of three. Measured 2026-12-23 (1a4a97c), R0/dx = 4 and dx × 0.97, × 1.03:
-// particles lost 0.81% (2 of 248 removed), 36.8% (100 of 272) and 0.00% (of 213), every
-// one by reseeding's thinning; KE max 2.11e-5, 2.06e-5, 2.14e-5 J, none inside a solid.
+// The same with the default max_particles_per_cell (16), on three lattices: the issue's
+// volume bound fails on two. Measured 2026-12-24 (the domain walls exact mirrors),
+// R0/dx = 4 and dx × 0.97, × 1.03: particles lost 4.84% (12 of 248), 14.3% (39 of 272)
+// and 0.00% (of 213), every one by reseeding's thinning; KE max 2.36e-5, 2.18e-5,
+// 2.33e-5 J; on the last, 2 particle-substeps inside the blade. Before (2026-12-23,
+// 1a4a97c, the walls' drag): 0.81%, 36.8%, 0.00%.
 // Where the cells crowd (dx × 0.97, each thinned cell logged): 92 of the 100 excess
 // particles in the cell layer one in from a domain wall, in the slow liquid (0.1–0.5 m/s)
 // the blade has thrown to the domain's end and corners, the same cells crowding again
@@ -177,7 +179,10 @@ TEST(ContactSweep, BladeAtTenMetresPerSecondThroughWettingDropStaysBounded) {
 // Disabled until crowded cells are resolved without deleting liquid (README,
 // limitations): the fix is in the library, not in this test's bound.
 TEST(ContactSweep, DISABLED_DefaultParticleCapKeepsVolumeWithinThreePercent) {
-    expectBounded(sweep(16));
+    for (double scale : {1.0, 0.97, 1.03}) {
+        SCOPED_TRACE(fmt::format("dx x {}", scale));
+        expectBounded(sweep(16, scale));
+    }
 }
 
 }  // namespace

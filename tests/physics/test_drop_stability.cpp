@@ -11,22 +11,32 @@
 //
 // Issue 7's targets and where this solver is (docs/surface-tension.md):
 //   cube volume within 2%         met for the liquid (Simulation::liquidVolume, the
-//                                 region the particles fill): at most 1.43% off with the
-//                                 fitted curvature at capillary_cfl 1 (1.72% at 0.5; 1.5%
-//                                 with central differences at 0.5);
-//                                 asserted 2%. The level set lies the seeding inset
-//                                 (0.75 voxel) beyond that region, so its volume adds
-//                                 area × inset and falls as the cube's area does
-//                                 (6 → 4.84 V^⅔: −5.5% predicted, −5.5% measured; held
-//                                 under 7%).
+//                                 region the particles fill), asserted 2%: the whole
+//                                 cube at most 1.26% off (1.32% and 1.38% on the
+//                                 lattices dx × 0.97 and × 1.03; 2026-12-24). The cube
+//                                 is whole, not an octant: the octant is the whole cube
+//                                 seeded mirror-symmetrically (test_symmetry_planes.cpp),
+//                                 and its one eighth of the particles reads 1.41%,
+//                                 2.15% and 2.70% on the same three lattices — the
+//                                 liquid reading's noise, which the whole cube's eight
+//                                 independently seeded octants average down. The level
+//                                 set lies the seeding inset (0.75 voxel) beyond the
+//                                 liquid, so its volume adds area × inset and falls as
+//                                 the cube's area does (6 → 4.84 V^⅔: −5.5% predicted,
+//                                 −5.5% measured; held under 7%).
 //   static drop kinetic energy    met since the paraboloid-fit curvature (2026-12-17):
-//   never above its early peak    after substep 200 the energy peaks at 1.06e-12 J
-//                                 against 7.0e-11 J before (the 2000 substeps cover
-//                                 0.37 s at c = 1), volume within 0.47%, U* at the end
-//                                 0.0010 (at c = 0.5: 1.86e-12 / 5.2e-11 J, 0.0018).
-//                                 With central differences the late peak was 4× the
-//                                 early one and the volume wandered 3.9%. Asserted: the
-//                                 late peak below the early one, volume within 2%.
+//   never above its early peak    octant, 2000 substeps (0.37 s at c = 1), 2026-12-24:
+//                                 after substep 200 the energy peaks at 6.35e-11 J
+//                                 against 7.77e-11 J before, volume within 0.92%, U* at
+//                                 the end 0.159. (Before the domain walls became exact
+//                                 symmetry planes that day, their drag on the half voxel
+//                                 beside them read 1.0e-12 J and U* 0.0024: it damped the
+//                                 spurious currents; a whole drop, randomly seeded,
+//                                 reads 4.7e-11 J after substep 200, 5.9e-12 J per
+//                                 octant, U* 0.039.) With central differences the late
+//                                 peak was 4× the early one and the volume wandered
+//                                 3.9%. Asserted: the late peak below the early one,
+//                                 volume within 2%.
 #include "drop_util.h"
 
 #include <gtest/gtest.h>
@@ -34,9 +44,9 @@
 using namespace capillary;
 
 TEST(CubeRelaxation, VolumeKeptAndKineticEnergyDecays) {
-    const double a = 0.0016, dx = a / 8;  // the octant of a cube of side 2a
-    Simulation sim(test::sceneFrom(test::octantScene(
-        2.5 * a, dx, fmt::format("    - box: {{min: [0, 0, 0], max: [{0}, {0}, {0}]}}", a))));
+    const double a = 0.0016, dx = a / 8;  // the cube [−a, a]³, whole (header)
+    Simulation sim(test::sceneFrom(test::dropScene(
+        -2.5 * a, 2.5 * a, dx, fmt::format("    - box: {{min: [{0}, {0}, {0}], max: [{1}, {1}, {1}]}}", -a, a))));
     test::runSubsteps(sim, 1);
     const double v0 = sim.fluidVolume(), liquid0 = sim.liquidVolume();
     std::vector<double> ke;
@@ -49,12 +59,9 @@ TEST(CubeRelaxation, VolumeKeptAndKineticEnergyDecays) {
     const size_t third = ke.size() / 3;
     const double early = *std::max_element(ke.begin(), ke.end() - long(third));
     const double late = *std::max_element(ke.end() - long(third), ke.end());
-    const double extentX = test::surfaceExtent(sim, 0), extentD = test::volumeRadius(sim.fluidVolume());
     std::printf("cube: liquid volume drift at most %.2f%%, level set at most %.2f%%; kinetic "
-                "energy peak %.3g J, last third peak %.3g J (%.0f%%); t = %.1f ms; x extent "
-                "%.3f mm vs sphere radius %.3f mm (cube half-side %.3f mm)\n",
-                100 * worstLiquid, 100 * worstVolume, early, late, 100 * late / early,
-                1e3 * sim.time(), 1e3 * extentX, 1e3 * extentD, 1e3 * a);
+                "energy peak %.3g J, last third peak %.3g J (%.0f%%); t = %.1f ms\n",
+                100 * worstLiquid, 100 * worstVolume, early, late, 100 * late / early, 1e3 * sim.time());
     EXPECT_LT(worstLiquid, 0.02);
     EXPECT_LT(worstVolume, 0.07);
     EXPECT_LT(late, early);

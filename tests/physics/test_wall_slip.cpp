@@ -1,25 +1,49 @@
-// A free-slip domain wall exerts no tangential force: a slab of inviscid water sliding at
-// U = 0.1 m/s along a free-slip floor or ceiling in zero gravity is a uniform flow (no
-// pressure, no shear), so every particle keeps U exactly.
+// The domain walls' ghost for sampling the velocity (grid/mac_velocity.h).
 //
-// Disabled: it fails on main (measured 2026-12-24: the particles within half a voxel of
-// either wall move at 0.0760 m/s, the slab's mean 0.0983 m/s, steady from the fifth
-// substep). The velocity sampler (grid/mac_velocity.h) reads a tangential component's
-// lattice point outside the domain — there is none, the band ends at the walls — as 0,
-// so between the last samples (half a voxel in) and the wall the velocity falls towards
-// half its value: a partial no-slip on every domain wall, whatever `domain.walls` says,
-// which grid→particle transfer and advection both see. The fix (branch `wall-ghost`: the
-// wall's ghost, even for free slip and odd for no slip, plus the particles' images in
-// the particle→grid gather) passes this test, but the octant drops then show the
-// spurious currents of a whole drop, and more, which the drag had been damping
-// (docs/validation.md, "Domain walls drag the half voxel beside them").
+// - Sampler: a uniform u_x = 1 beside the floor y = 0 reads 1 everywhere with the
+//   free-slip (even) ghost, and 1 − 2r with the no-slip (odd) one, r the distance beyond
+//   the last samples (half a voxel in): ½ a quarter voxel in from the wall, 0 on it, with
+//   a slope of 2 per voxel; between samples both read the samples.
+// - A slab of inviscid water sliding at U along a free-slip floor or ceiling in zero
+//   gravity is a uniform flow: no pressure, no shear, so every particle keeps U exactly.
+//   Before the ghost (the missing samples outside read as 0) the particles within half a
+//   voxel of the wall moved at 0.076 m/s for U = 0.1 m/s — a drag no free-slip wall
+//   exerts.
 #include "drop_util.h"
+
+#include "capillary/grid/mac_velocity.h"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
 namespace capillary {
 namespace {
+
+TEST(WallGhost, UniformStreamBesideTheFloorSlipsOrVanishesOnTheWall) {
+    const GridGeometry g(Vec3d{0, 0, 0}, Vec3d{0.004, 0.004, 0.004}, 0.001);
+    auto band = openvdb::MaskGrid::create(false);
+    band->setTransform(g.transform());
+    band->tree().fill(openvdb::CoordBBox(openvdb::Coord(0), g.cells()), true);
+    band->tree().voxelizeActiveTiles();
+    MacVelocity u = MacVelocity::create(g, *band);
+    for (auto it = u.comp[0]->beginValueOn(); it; ++it) it.setValue(1.f);
+    const MacSampler slip(u, g, WallGhost::FreeSlip), stick(u, g, WallGhost::NoSlip);
+    // Index space: cell centres at integers, the floor at y = −½, the ceiling at 3.5.
+    for (double y : {-0.5, -0.25, 0.0, 1.7, 3.0, 3.25, 3.5}) {
+        const openvdb::Vec3d s(1.3, y, 1.6);
+        openvdb::Vec3d gradSlip, gradStick;
+        const double us = slip.component(0, s, &gradSlip), un = stick.component(0, s, &gradStick);
+        const double r = y < 0 ? -y : std::max(0.0, y - 3.0);  // beyond the last samples
+        EXPECT_NEAR(us, 1.0, 1e-12) << "free slip at y = " << y;
+        EXPECT_NEAR(gradSlip.length(), 0.0, 1e-12) << "free slip at y = " << y;
+        EXPECT_NEAR(un, 1 - 2 * r, 1e-12) << "no slip at y = " << y;
+        // The slope across the floor (+2 per voxel) and the ceiling (−2), 0 between the
+        // samples; on the last samples themselves (y = 0, 3) it is one-sided.
+        if (y < 0 && y > -0.5) EXPECT_NEAR(gradStick[1], 2, 1e-12) << "no slip at y = " << y;
+        if (y > 3 && y < 3.5) EXPECT_NEAR(gradStick[1], -2, 1e-12) << "no slip at y = " << y;
+        if (y > 0 && y < 3) EXPECT_NEAR(gradStick.length(), 0, 1e-12) << "no slip at y = " << y;
+    }
+}
 
 // Mean and near-wall particle velocity (m/s) of a slab [ylo, yhi] sliding at 0.1 m/s in
 // x, after 20 substeps.
@@ -51,7 +75,7 @@ fluid:
     return r;
 }
 
-TEST(WallSlip, DISABLED_SlabSlidingAlongFreeSlipFloorAndCeilingKeepsItsVelocity) {
+TEST(WallGhost, SlabSlidingAlongFreeSlipFloorAndCeilingKeepsItsVelocity) {
     for (const auto& [lo, hi] : {std::pair{0.0, 0.002}, std::pair{0.002, 0.004}}) {
         const Slide r = slide(lo, hi);
         ASSERT_GT(r.near, 100u);

@@ -16,9 +16,19 @@ using openvdb::FloatGrid;
 // voxel), and 1.5 covers walls that are not on grid planes.
 constexpr double kMirroredDepthVoxels = 1.5;
 
-// Step 1: a valid-mask grid (value 1 valid, 0 not) on the component's topology.
-openvdb::Int32Grid::Ptr validFaces(int a, const FloatGrid& w, const FluidCellIndex& cells,
-                                   const FloatGrid& u) {
+// A face of component a lying on a domain wall normal to a (not one beyond the domain).
+bool onWallNormalTo(const GridGeometry& g, int a, const Coord& c) {
+    if (c[a] != 0 && c[a] != g.cells()[a]) return false;
+    for (int b = 0; b < 3; ++b)
+        if (b != a && (c[b] < 0 || c[b] >= g.cells()[b])) return false;
+    return true;
+}
+
+// Step 1: a valid-mask grid (value 1 valid, 0 not) on the component's topology. A wall
+// face is closed (w = 0), but beside a fluid cell it is valid with its value, 0: what the
+// plane of symmetry a wall stands for holds there (header).
+openvdb::Int32Grid::Ptr validFaces(const GridGeometry& g, int a, const FloatGrid& w,
+                                   const FluidCellIndex& cells, FloatGrid& u) {
     auto valid = openvdb::Int32Grid::create(0);
     valid->tree().topologyUnion(u.tree());
     openvdb::tree::LeafManager<openvdb::Int32Tree> leaves(valid->tree());
@@ -29,7 +39,10 @@ openvdb::Int32Grid::Ptr validFaces(int a, const FloatGrid& w, const FluidCellInd
             const Coord hi = it.getCoord();
             Coord lo = hi;
             lo[a] -= 1;
-            it.setValue(wAcc.getValue(hi) > 0 && (rows.row(lo) >= 0 || rows.row(hi) >= 0));
+            const bool fluidBeside = rows.row(lo) >= 0 || rows.row(hi) >= 0;
+            const bool wall = onWallNormalTo(g, a, hi);
+            it.setValue(fluidBeside && (wAcc.getValue(hi) > 0 || wall));
+            if (wall && fluidBeside) u.tree().setValueOnly(hi, 0.f);
         }
     });
     return valid;
@@ -38,7 +51,8 @@ openvdb::Int32Grid::Ptr validFaces(int a, const FloatGrid& w, const FluidCellInd
 // Step 2: one breadth-first layer; returns the number of faces newly filled. With
 // `linear`, a neighbour nb = c + s·e_d that has a valid face beyond it too (c + 2s·e_d)
 // offers the linear extrapolation 2u(nb) − u(nb + s·e_d) instead of u(nb).
-size_t extendOneLayer(FloatGrid& u, openvdb::Int32Grid& valid, bool linear) {
+size_t extendOneLayer(const GridGeometry& g, int a, FloatGrid& u, openvdb::Int32Grid& valid,
+                      bool linear) {
     const FloatGrid::Ptr uOld = u.deepCopy();
     const openvdb::Int32Grid::Ptr validOld = valid.deepCopy();
     std::atomic<size_t> filled{0};
@@ -67,7 +81,8 @@ size_t extendOneLayer(FloatGrid& u, openvdb::Int32Grid& valid, bool linear) {
                 ++count;
             }
             if (count) {
-                it.setValue(float(sum / count));
+                // On a wall normal to a the symmetry makes u_a odd: 0 (header).
+                it.setValue(onWallNormalTo(g, a, c) ? 0.f : float(sum / count));
                 vOut.setValueOnly(c, 1);
                 ++n;
             }
@@ -78,9 +93,10 @@ size_t extendOneLayer(FloatGrid& u, openvdb::Int32Grid& valid, bool linear) {
 }
 
 // Steps 2 and the zeroing of unreached faces, for one component.
-void extendComponent(FloatGrid& u, openvdb::Int32Grid& valid, int layers) {
+void extendComponent(const GridGeometry& g, int a, FloatGrid& u, openvdb::Int32Grid& valid,
+                     int layers) {
     for (int layer = 0; layer < layers; ++layer)
-        if (extendOneLayer(u, valid, /*linear=*/layer == 0) == 0) break;
+        if (extendOneLayer(g, a, u, valid, /*linear=*/layer == 0) == 0) break;
     openvdb::tree::LeafManager<openvdb::FloatTree> leaves(u.tree());
     leaves.foreach([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
         auto vAcc = valid.getConstAccessor();
@@ -91,7 +107,7 @@ void extendComponent(FloatGrid& u, openvdb::Int32Grid& valid, int layers) {
 
 }  // namespace
 
-void fillEmptyFaces(const MacVelocity& mass, int layers, MacVelocity& u) {
+void fillEmptyFaces(const GridGeometry& g, const MacVelocity& mass, int layers, MacVelocity& u) {
     for (int a = 0; a < 3; ++a) {
         auto valid = openvdb::Int32Grid::create(0);
         valid->tree().topologyUnion(u.comp[a]->tree());
@@ -100,7 +116,7 @@ void fillEmptyFaces(const MacVelocity& mass, int layers, MacVelocity& u) {
             auto m = mass.comp[a]->getConstAccessor();
             for (auto it = leaf.beginValueOn(); it; ++it) it.setValue(m.getValue(it.getCoord()) > 0);
         });
-        extendComponent(*u.comp[a], *valid, layers);
+        extendComponent(g, a, *u.comp[a], *valid, layers);
     }
 }
 
@@ -109,8 +125,8 @@ void extrapolateVelocity(const GridGeometry& g, const SolidSet& solids,
                          const FluidCellIndex& cells, int layers, bool noSlip,
                          MacVelocity& u) {
     for (int a = 0; a < 3; ++a) {
-        auto valid = validFaces(a, *faceWeights[a], cells, *u.comp[a]);
-        extendComponent(*u.comp[a], *valid, layers);
+        auto valid = validFaces(g, a, *faceWeights[a], cells, *u.comp[a]);
+        extendComponent(g, a, *u.comp[a], *valid, layers);
     }
 
     // Step 3: solid and wall constraint, reading the extrapolated field.
@@ -119,7 +135,7 @@ void extrapolateVelocity(const GridGeometry& g, const SolidSet& solids,
         openvdb::tree::LeafManager<openvdb::FloatTree> leaves(u.comp[a]->tree());
         leaves.foreach([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
             auto w = faceWeights[a]->getConstAccessor();
-            MacSampler sampler(uExt);
+            MacSampler sampler(uExt, g, WallGhost::FreeSlip);  // free-slip images only
             for (auto it = leaf.beginValueOn(); it; ++it) {
                 const Coord c = it.getCoord();
                 if (g.isWallFace(c, a)) {

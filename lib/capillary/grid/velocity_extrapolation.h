@@ -12,7 +12,13 @@
 //    linear extrapolation 2u₁ − u₂, so a linear field (rigid rotation, shear) is
 //    continued exactly (measured: with plain averaging a spinning free ball lost 6% of
 //    its APIC angular momentum in 100 substeps); later layers average (stable).
-//    Faces never reached are set to 0.
+//    Faces never reached are set to 0. A domain wall stands for a plane of symmetry:
+//    the faces on it of the component normal to it are valid beside a fluid cell and
+//    filled elsewhere with 0, the value the mirrored fluid gives them, so that the faces
+//    beside a wall are continued as they would be with the mirror image beyond it
+//    (measured, 2026-12-24: an octant drop's extrapolated faces, which particles at its
+//    surface sample, differed from the whole drop's by up to 30%; without the fill the
+//    wall faces took their inside neighbours' mean and passed it on).
 // 3. Solid constraint: on faces inside a solid (w_f = 0) and on domain walls, the normal
 //    part of the velocity relative to the solid is removed,
 //        u ← u − ((u − u_s)·n) n,
@@ -43,7 +49,7 @@ namespace capillary {
 // mean of their neighbours (step 2 above, with "valid" = mass > 0), so that the
 // pressure solve never sees a spurious u = 0 inside the fluid region (cells with
 // φf < 0 but no particles, e.g. a thin layer beyond the outermost particles).
-void fillEmptyFaces(const MacVelocity& mass, int layers, MacVelocity& u);
+void fillEmptyFaces(const GridGeometry& g, const MacVelocity& mass, int layers, MacVelocity& u);
 
 void extrapolateVelocity(const GridGeometry& g, const SolidSet& solids,
                          const std::array<openvdb::FloatGrid::Ptr, 3>& faceWeights,

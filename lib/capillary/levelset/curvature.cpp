@@ -80,11 +80,11 @@ bool fittedCurvature(const GridGeometry& g, const openvdb::FloatGrid::ConstAcces
                      const openvdb::Vec3d* wallNormal = nullptr, double* acrossWall = nullptr) {
     using openvdb::Coord;
     using openvdb::Vec3d;
-    // φ on the cube of cells the fit reads (radius + 1 along each axis for the edges), once.
+    // φ on the cube of cells the fit reads (radius + 1 each way, for the edges), once.
     // φf is symmetric about the domain walls (fluid_sdf.h mirrors the particles), but only
     // ~2 voxels deep: cells beyond a wall are read at their mirror image inside.
-    constexpr int kMaxSide = 2 * 4 + 2;  // fit_radius ≤ 4 (scene_schema.cpp)
-    const int side = 2 * radius + 2, lo = -radius;
+    constexpr int kMaxSide = 2 * 4 + 3;  // fit_radius ≤ 4 (scene_schema.cpp)
+    const int side = 2 * radius + 3, lo = -radius - 1;
     if (side > kMaxSide) return false;
     double cube[kMaxSide][kMaxSide][kMaxSide];
     const Coord& N = g.cells();
@@ -107,12 +107,16 @@ bool fittedCurvature(const GridGeometry& g, const openvdb::FloatGrid::ConstAcces
     int count = 0;
     thread_local std::vector<Crossing> crossings;
     crossings.clear();
-    for (int i = -radius; i <= radius; ++i)
-        for (int j = -radius; j <= radius; ++j)
-            for (int l = -radius; l <= radius; ++l) {
-                const double pn = at(i, j, l);
-                for (int a = 0; a < 3; ++a) {
-                    const double pm = at(i + (a == 0), j + (a == 1), l + (a == 2));
+    // The crossings on the cube's edges within the tent (|d| < radius + 1): along a, the
+    // edges from −radius − 1 to radius + 1, so that the set is its own mirror image (with
+    // the edges from −radius only, the fit leaned towards +a: a whole drop's κ differed
+    // by 16 1/m of 1280 between mirror cells, measured 2026-12-24).
+    for (int a = 0; a < 3; ++a) {
+        const Coord e(a == 0, a == 1, a == 2);
+        for (int i = -radius - e[0]; i <= radius; ++i)
+            for (int j = -radius - e[1]; j <= radius; ++j)
+                for (int l = -radius - e[2]; l <= radius; ++l) {
+                    const double pn = at(i, j, l), pm = at(i + e[0], j + e[1], l + e[2]);
                     if ((pn < 0) == (pm < 0)) continue;
                     Vec3d d(i, j, l);
                     d[a] += pn / (pn - pm);
@@ -127,7 +131,7 @@ bool fittedCurvature(const GridGeometry& g, const openvdb::FloatGrid::ConstAcces
                     crossings.push_back({u, v, w});
                     ++count;
                 }
-            }
+    }
     if (count < 10) return false;
     const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(A.selfadjointView<Eigen::Lower>());
     if (ldlt.info() != Eigen::Success || !ldlt.isPositive() || ldlt.rcond() < 1e-8) return false;

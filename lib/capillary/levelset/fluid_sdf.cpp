@@ -92,12 +92,15 @@ openvdb::FloatGrid::Ptr buildFluidSdf(const GridGeometry& g, const Particles& pa
     std::vector<size_t> source(particles.size());  // the particle each position is or mirrors
     for (size_t i = 0; i < source.size(); ++i) source[i] = i;
     const double reach = params.searchRadiusVoxels * dx;
+    // Deep enough that the images' own edge, which lies about the mirrored depth beyond
+    // the wall, is farther than the narrow band from every cell inside (header).
+    const double wallReach = std::max(params.searchRadiusVoxels, params.halfWidth + 1.0) * dx;
     const openvdb::Vec3d lo = g.min(), hi = g.min() + dx * g.cells().asVec3d();
     for (size_t p = 0; p < particles.size(); ++p) {
         const openvdb::Vec3f& x = particles.position[p];
         int near[3] = {0, 0, 0};  // −1 near the low wall, +1 near the high wall
         for (int a = 0; a < 3; ++a)
-            near[a] = x[a] - lo[a] < reach ? -1 : (hi[a] - x[a] < reach ? 1 : 0);
+            near[a] = x[a] - lo[a] < wallReach ? -1 : (hi[a] - x[a] < wallReach ? 1 : 0);
         for (int mask = 1; mask < 8; ++mask) {
             openvdb::Vec3f m = x;
             bool ok = true;
@@ -130,6 +133,15 @@ openvdb::FloatGrid::Ptr buildFluidSdf(const GridGeometry& g, const Particles& pa
     // 2. Redistance (fast sweeping) over the same band.
     FloatGrid::Ptr sdf = tools::sdfToSdf(*phi, /*isoValue=*/0.f, /*nIter=*/1);
     if (!sdf) sdf = phi;
+    // 3. The band outside the surface: the averaged spheres reach only R − r beyond the
+    // outermost particles (1–1.7 voxels measured), and the cells past it read the
+    // background, which the redistancing sets to the largest distance it found. The
+    // curvature's stencils reach 3 voxels, so the band is grown outward to `halfWidth`.
+    const int grow = params.halfWidth - int(std::floor(params.searchRadiusVoxels - params.radiusVoxels));
+    if (grow > 0)
+        if (FloatGrid::Ptr wider = tools::dilateSdf(*sdf, grow, tools::NN_FACE, /*nIter=*/1,
+                                                    tools::FastSweepingDomain::SWEEP_GREATER_THAN_ISOVALUE))
+            sdf = wider;
     sdf->setTransform(g.transform());
     sdf->setGridClass(GRID_LEVEL_SET);
     sdf->setName("surface");

@@ -8,12 +8,12 @@ namespace {
 constexpr int kPushOutPasses = 4;  // enough for the corner of three solids
 }  // namespace
 
-void advectParticles(const GridGeometry& g, const MacVelocity& u, const SolidSet& solids,
-                     double dt, Particles& particles) {
-    const double dx = g.dx(), eps = 0.05 * dx;
+void advectParticles(const GridGeometry& g, const MacVelocity& u, WallGhost walls,
+                     const SolidSet& solids, double dt, Particles& particles) {
+    const double dx = g.dx(), eps = 0.05 * dx, margin = 1e-4 * dx;
     openvdb::Vec3d lo = g.min(), hi = g.min() + dx * g.cells().asVec3d();
     tbb::parallel_for(tbb::blocked_range<size_t>(0, particles.size(), 1024), [&](const auto& r) {
-        MacSampler s(u);
+        MacSampler s(u, g, walls);
         auto vel = [&](const openvdb::Vec3d& x) { return s.velocity(g.worldToIndex(x)); };
         for (size_t p = r.begin(); p < r.end(); ++p) {
             openvdb::Vec3d x(particles.position[p]);
@@ -28,7 +28,18 @@ void advectParticles(const GridGeometry& g, const MacVelocity& u, const SolidSet
                 if (phi >= eps) break;
                 x += (eps - phi) * solids.normal(x, 0.25 * dx);
             }
-            for (int a = 0; a < 3; ++a) x[a] = std::min(std::max(x[a], lo[a] + eps), hi[a] - eps);
+            // Beyond a domain wall: reflected back, with its velocity, as the image the wall
+            // stands for would enter (header); a tiny margin keeps it in a domain cell.
+            for (int a = 0; a < 3; ++a) {
+                if (x[a] >= lo[a] && x[a] <= hi[a]) continue;
+                x[a] = x[a] < lo[a] ? 2 * lo[a] - x[a] : 2 * hi[a] - x[a];
+                x[a] = std::min(std::max(x[a], lo[a] + margin), hi[a] - margin);
+                particles.velocity[p][a] = -particles.velocity[p][a];
+                openvdb::Mat3s& c = particles.affine[p];
+                for (int b = 0; b < 3; ++b)
+                    if (b != a) c(a, b) = -c(a, b), c(b, a) = -c(b, a);
+            }
+            for (int a = 0; a < 3; ++a) x[a] = std::min(std::max(x[a], lo[a] + margin), hi[a] - margin);
             particles.position[p] = openvdb::Vec3f(x);
         }
     });

@@ -5,8 +5,12 @@
 //   k1 = u(x),  k2 = u(x + ½dt k1),  k3 = u(x + ¾dt k2),  x ← x + dt (2k1 + 3k2 + 4k3)/9
 // A particle that ends inside a solid (φs < 0) is pushed out along ∇φs to
 // φs = ε (ε = 0.05 dx), repeated up to four times for corners where colliders meet (a
-// push out of one may end in the other); one that ends outside the domain box is clamped back inside it
-// by the same ε (the walls are solids too). Nothing is deleted here.
+// push out of one may end in the other). One that ends beyond a domain wall is reflected
+// back across it, its velocity's normal part and APIC matrix with it: a wall stands for a
+// plane of symmetry (grid/mac_velocity.h), beyond which the particle's image would enter
+// as it leaves. (Before 2026-12-24 it was clamped to ε inside, which also moved the
+// particles seeded within ε of a wall and so broke an octant drop's symmetry with the
+// whole drop, tests/physics/test_symmetry_planes.cpp.) Nothing is deleted here.
 #pragma once
 
 #include "capillary/geometry/solid_set.h"
@@ -15,7 +19,8 @@
 
 namespace capillary {
 
-void advectParticles(const GridGeometry& g, const MacVelocity& u, const SolidSet& solids,
-                     double dt, Particles& particles);
+// `walls`: how u continues past the domain walls (grid/mac_velocity.h).
+void advectParticles(const GridGeometry& g, const MacVelocity& u, WallGhost walls,
+                     const SolidSet& solids, double dt, Particles& particles);
 
 }  // namespace capillary

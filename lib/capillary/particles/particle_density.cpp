@@ -24,8 +24,8 @@ openvdb::FloatGrid::Ptr densityCorrectionDivergence(const GridGeometry& g,
             const openvdb::Coord c = it.getCoord();
             if (phiAcc.getValue(c) > -1.5 * g.dx()) continue;
             // The face kernels reach one cell beyond the cell: they must not cross a
-            // wall or a solid, where no particles can be and the mass reads low.
-            if (!g.insideDomain(c.offsetBy(-1)) || !g.insideDomain(c.offsetBy(1))) continue;
+            // solid, where no particles can be and the mass reads low (across a domain
+            // wall the particles' images fill them, particles/transfers.h).
             if (!solids.empty() && solids.phi(g.cellCenter(c)) < 1.5 * g.dx()) continue;
             double n = 0;
             for (int a = 0; a < 3; ++a) {

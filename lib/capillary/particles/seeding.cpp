@@ -116,7 +116,8 @@ void seedBodies(const GridGeometry& g, const std::vector<FluidBody>& bodies,
 
 ReseedCounts reseedParticles(const GridGeometry& g, const ParticleBins& bins,
                              const openvdb::FloatGrid& phi, const openvdb::MaskGrid& band,
-                             const MacVelocity& u, const SolidSet& solids, Transfer transfer,
+                             const MacVelocity& u, WallGhost walls, const SolidSet& solids,
+                             Transfer transfer,
                              int perCell, int minPerCell, int maxPerCell, double depth,
                              uint64_t step, Particles& particles) {
     ReseedCounts counts;
@@ -124,7 +125,7 @@ ReseedCounts reseedParticles(const GridGeometry& g, const ParticleBins& bins,
     Particles added;
     auto phiAcc = phi.getConstAccessor();
     ParticleBins::Reader reader = bins.reader();
-    MacSampler sampler(u);
+    MacSampler sampler(u, g, walls);
     const double dx = g.dx();
     // Cells with particles: thin out the crowded ones.
     for (auto it = bins.counts().cbeginValueOn(); it; ++it) {

@@ -49,7 +49,8 @@ struct ReseedCounts { size_t added = 0, removed = 0; };
 
 ReseedCounts reseedParticles(const GridGeometry& g, const ParticleBins& bins,
                              const openvdb::FloatGrid& phi, const openvdb::MaskGrid& band,
-                             const MacVelocity& u, const SolidSet& solids, Transfer transfer,
+                             const MacVelocity& u, WallGhost walls, const SolidSet& solids,
+                             Transfer transfer,
                              int particlesPerCell, int minPerCell, int maxPerCell, double depth,
                              uint64_t step, Particles& particles);
 

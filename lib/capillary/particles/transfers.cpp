@@ -5,9 +5,32 @@
 
 namespace capillary {
 
+namespace {
+// The image of a cell beyond the domain walls: the cell inside it mirrors (index −1 → 0,
+// n → n − 1) and the reflection M (flip[b]: across the wall normal to b) that maps it.
+struct WallImage {
+    openvdb::Coord source;
+    bool flip[3] = {false, false, false};
+    bool lower[3] = {false, false, false};  // flipped across the wall at index −½
+};
+
+WallImage imageOf(const openvdb::Coord& c, const openvdb::Coord& cells) {
+    WallImage m;
+    m.source = c;
+    for (int b = 0; b < 3; ++b) {
+        if (c[b] < 0) m.source[b] = -1 - c[b], m.lower[b] = true;
+        else if (c[b] >= cells[b]) m.source[b] = 2 * cells[b] - 1 - c[b];
+        else continue;
+        m.flip[b] = true;
+    }
+    return m;
+}
+}  // namespace
+
 void particlesToGrid(const GridGeometry& g, const Particles& particles, const ParticleBins& bins,
-                     Transfer transfer, MacVelocity& u, MacVelocity& mass) {
+                     WallGhost walls, Transfer transfer, MacVelocity& u, MacVelocity& mass) {
     const bool apic = transfer == Transfer::Apic;
+    const openvdb::Coord n = g.cells();
     for (int a = 0; a < 3; ++a) {
         mass.comp[a] = u.comp[a]->deepCopy();
         openvdb::tree::LeafManager<openvdb::FloatTree> leaves(u.comp[a]->tree());
@@ -21,28 +44,35 @@ void particlesToGrid(const GridGeometry& g, const Particles& particles, const Pa
                     // Face position in index space: c − ½e_a.
                     openvdb::Vec3d xf = c.asVec3d();
                     xf[a] -= 0.5;
-                    const openvdb::Vec3d xfWorld = g.indexToWorld(xf);
                     double sumW = 0, sumWU = 0;
                     openvdb::Coord lo = c.offsetBy(-1, -1, -1), hi = c.offsetBy(1, 1, 1);
                     hi[a] = c[a];  // along a only cells c−e_a and c can reach the face
                     for (int i = lo[0]; i <= hi[0]; ++i)
                         for (int j = lo[1]; j <= hi[1]; ++j)
                             for (int k = lo[2]; k <= hi[2]; ++k) {
-                                auto [pb, pe] = reader.range(openvdb::Coord(i, j, k));
+                                const WallImage m = imageOf(openvdb::Coord(i, j, k), n);
+                                // Across a wall u continues by its ghost (header).
+                                double sign = 1;
+                                for (int b = 0; b < 3; ++b)
+                                    if (m.flip[b] && (walls == WallGhost::NoSlip || b == a)) sign = -sign;
+                                auto [pb, pe] = reader.range(m.source);
                                 for (int p = pb; p < pe; ++p) {
-                                    const openvdb::Vec3d xp(particles.position[p]);
-                                    const openvdb::Vec3d s = g.worldToIndex(xp);
+                                    openvdb::Vec3d s = g.worldToIndex(openvdb::Vec3d(particles.position[p]));
+                                    for (int b = 0; b < 3; ++b)
+                                        if (m.flip[b]) s[b] = (m.lower[b] ? -1.0 : 2.0 * n[b] - 1) - s[b];
                                     const double w = hat(s[0] - xf[0]) * hat(s[1] - xf[1]) *
                                                      hat(s[2] - xf[2]);
                                     if (w <= 0) continue;
                                     double v = particles.velocity[p][a];
                                     if (apic) {
+                                        // The image's C is S C M (S the ghost's sign on
+                                        // component a, M the reflection), r = x_f − x_image.
                                         const openvdb::Mat3s& C = particles.affine[p];
-                                        const openvdb::Vec3d r = xfWorld - xp;
-                                        v += C(a, 0) * r[0] + C(a, 1) * r[1] + C(a, 2) * r[2];
+                                        for (int e = 0; e < 3; ++e)
+                                            v += C(a, e) * (m.flip[e] ? -1 : 1) * (xf[e] - s[e]) * g.dx();
                                     }
                                     sumW += w;
-                                    sumWU += w * v;
+                                    sumWU += w * sign * v;
                                 }
                             }
                     it.setValue(sumW > 0 ? float(sumWU / sumW) : 0.f);
@@ -54,11 +84,12 @@ void particlesToGrid(const GridGeometry& g, const Particles& particles, const Pa
 }
 
 void gridToParticles(const GridGeometry& g, const MacVelocity& uNew, const MacVelocity& uOld,
-                     Transfer transfer, double flipRatio, Particles& particles) {
+                     WallGhost walls, Transfer transfer, double flipRatio,
+                     Particles& particles) {
     const double invDx = 1.0 / g.dx();
     const bool apic = transfer == Transfer::Apic;
     tbb::parallel_for(tbb::blocked_range<size_t>(0, particles.size(), 1024), [&](const auto& r) {
-        MacSampler sNew(uNew), sOld(uOld);
+        MacSampler sNew(uNew, g, walls), sOld(uOld, g, walls);
         for (size_t p = r.begin(); p < r.end(); ++p) {
             const openvdb::Vec3d s = g.worldToIndex(openvdb::Vec3d(particles.position[p]));
             openvdb::Vec3f& v = particles.velocity[p];

@@ -26,7 +26,9 @@ double gravityMagnitude(const Scene& s) {
 }
 }  // namespace
 
-Simulation::Simulation(const Scene& scene)
+Simulation::Simulation(const Scene& scene) : Simulation(scene, std::nullopt) {}
+
+Simulation::Simulation(const Scene& scene, std::optional<Particles> initial)
     : scene_(scene),
       geometry_(scene.domain.min, scene.domain.max, scene.domain.dx),
       solids_(scene.colliders, geometry_),
@@ -42,10 +44,13 @@ Simulation::Simulation(const Scene& scene)
     // thousandth of a frame).
     const double dt0 = 1.0 / scene.time.fps;
     if (solids_.hasMeshes()) solids_.moveTo(0.0, 1e-3 * dt0, *bodiesRegion());
-    seedBodies(geometry_, scene.fluid.bodies, solids_, scene.solver.particlesPerCell,
-               seedingInset(sdfParams_.radiusVoxels, scene.solver.particlesPerCell,
-                            geometry_.dx()),
-               particles_);
+    if (initial)
+        particles_ = std::move(*initial);
+    else
+        seedBodies(geometry_, scene.fluid.bodies, solids_, scene.solver.particlesPerCell,
+                   seedingInset(sdfParams_.radiusVoxels, scene.solver.particlesPerCell,
+                                geometry_.dx()),
+                   particles_);
 
     // Initial divergence-free velocity for the first advection: the bodies' velocities
     // transferred to the grid and projected (without gravity). The projection's result
@@ -121,7 +126,7 @@ void Simulation::updateColliders(double dt) {
 
 // 2. Advect in last substep's divergence-free, extrapolated velocity; then sort.
 void Simulation::advectParticles(double dt) {
-    capillary::advectParticles(geometry_, u_, solids_, dt, particles_);
+    capillary::advectParticles(geometry_, u_, wallGhost(), solids_, dt, particles_);
     bins_.emplace(ParticleBins::build(geometry_, particles_));
 }
 
@@ -163,8 +168,9 @@ void Simulation::computeCurvature() {
 // then gravity on every face.
 void Simulation::particlesToGrid(double dt) {
     u_ = MacVelocity::create(geometry_, *band_);
-    capillary::particlesToGrid(geometry_, particles_, *bins_, scene_.solver.transfer, u_, mass_);
-    fillEmptyFaces(mass_, bandLayers_ + 1, u_);
+    capillary::particlesToGrid(geometry_, particles_, *bins_, wallGhost(), scene_.solver.transfer, u_,
+                               mass_);
+    fillEmptyFaces(geometry_, mass_, bandLayers_ + 1, u_);
     uOld_ = u_.deepCopy();
     for (int a = 0; a < 3; ++a) {
         const float dv = float(scene_.gravity[size_t(a)] * dt);
@@ -238,7 +244,7 @@ void Simulation::extrapolateVelocity() {
 // 10. Grid→particle transfer, then reseeding, then the emitters' liquid over
 // [t, t + dt] (particles/emitters.h).
 void Simulation::gridToParticles(double dt, SubstepStats& stats) {
-    capillary::gridToParticles(geometry_, u_, uOld_, scene_.solver.transfer,
+    capillary::gridToParticles(geometry_, u_, uOld_, wallGhost(), scene_.solver.transfer,
                                scene_.solver.flipRatio, particles_);
     // Only where the surface is farther than a kernel radius (r + R voxels): nearer, the
     // averaged-sphere surface moves with every particle added, and filling its edge
@@ -248,13 +254,18 @@ void Simulation::gridToParticles(double dt, SubstepStats& stats) {
         std::min(scene_.solver.particleRadius + scene_.solver.particleSearchRadius,
                  sdfParams_.halfWidth - 0.5) * geometry_.dx();
     const ReseedCounts rc = reseedParticles(
-        geometry_, *bins_, *phi_, *band_, u_, solids_, scene_.solver.transfer,
+        geometry_, *bins_, *phi_, *band_, u_, wallGhost(), solids_, scene_.solver.transfer,
         scene_.solver.particlesPerCell, scene_.solver.minParticlesPerCell,
         scene_.solver.maxParticlesPerCell, reseedDepth, uint64_t(step_), particles_);
     stats.reseedAdded = rc.added;
     stats.reseedRemoved = rc.removed;
     if (!emitters_.empty())
         stats.emitted = emitters_.emit(time_, time_ + dt, solids_, uint64_t(step_), particles_).added;
+}
+
+WallGhost Simulation::wallGhost() const {
+    return scene_.fluid.viscosity > 0 && scene_.domain.walls == WallSlip::NoSlip ? WallGhost::NoSlip
+                                                                                : WallGhost::FreeSlip;
 }
 
 void Simulation::buildBand() {

@@ -47,6 +47,10 @@ struct SubstepStats {
 class Simulation {
 public:
     explicit Simulation(const Scene& scene);
+    // Starting from the given particles instead of seeding the scene's fluid bodies (a
+    // restart, or a state built by hand as the symmetry tests do); the colliders, time
+    // 0 and the initial projection as above.
+    Simulation(const Scene& scene, std::optional<Particles> initial);
 
     TimeStep nextTimeStep(double timeToFrame) const;
     SubstepStats substep(const TimeStep& ts);
@@ -109,6 +113,9 @@ private:
     void extrapolateVelocity();
     void gridToParticles(double dt, SubstepStats& stats);
 
+    // The domain walls' ghost for sampling u: no slip only where viscosity makes the
+    // walls' condition matter (core/scene.h, domain.walls); an inviscid fluid slips.
+    WallGhost wallGhost() const;
     void buildBand();
     openvdb::MaskGrid::Ptr bodiesRegion() const;
 
