@@ -82,7 +82,7 @@ bool fittedCurvature(const GridGeometry& g, const openvdb::FloatGrid::ConstAcces
     using openvdb::Vec3d;
     // φ on the cube of cells the fit reads (radius + 1 each way, for the edges), once.
     // φf is symmetric about the domain walls (fluid_sdf.h mirrors the particles), but only
-    // ~2 voxels deep: cells beyond a wall are read at their mirror image inside.
+    // a few voxels deep: cells beyond a wall are read at their mirror image inside.
     constexpr int kMaxSide = 2 * 4 + 3;  // fit_radius ≤ 4 (scene_schema.cpp)
     const int side = 2 * radius + 3, lo = -radius - 1;
     if (side > kMaxSide) return false;

@@ -8,10 +8,18 @@
 //    solver.particle_search_radius, in voxels).
 // 2. Redistancing by fast sweeping (tools::sdfToSdf) so that |∇φ| = 1 in the band, which
 //    the ghost-fluid θ fractions (and, later, curvature) rely on.
-// Domain walls: particles within R of a wall are mirrored across it for step 1 (corners
-// by every combination), so the surface meets a wall at 90° instead of curling away from
-// it where no particles are beyond. Without this a resting pool's surface sags at the
-// walls and drives a steady flow towards them (measured: 0.1 m/s at the corners).
+// 3. The band grown outward to `halfWidth` (tools::dilateSdf): the averaged spheres reach
+//    only R − r beyond the outermost particles (1.4–1.7 voxels measured), and the cells
+//    past that read the background, which step 2 sets to the largest distance it found;
+//    the curvature's stencils reach 3 voxels (measured before, 2026-12-24: κ 1–3% off at
+//    cells 0.8–1 voxel outside the surface).
+// Domain walls are planes of symmetry: particles within max(R, halfWidth + 1) voxels of
+// a wall are mirrored across it for step 1 (corners by every combination), so the surface
+// meets a wall at 90° instead of curling away from it where no particles are beyond, and
+// the images' own outer edge lies beyond the band of every cell inside (mirrored only R
+// deep it put a false surface ~2.2 voxels beyond the wall, and the wall layer's deep
+// cells read φ −2.7 voxels for −6.4). Without the mirror a resting pool's surface sags at
+// the walls and drives a steady flow towards them (measured: 0.1 m/s at the corners).
 // Colliders with a contact angle (`wettable`, may be null): particles within R of such
 // a solid get a ghost image beyond its surface, so that the averaged-sphere surface
 // continues through the wall instead of rounding off. A plain mirror (x − 2 φs n) makes
