@@ -92,9 +92,10 @@ openvdb::FloatGrid::Ptr buildFluidSdf(const GridGeometry& g, const Particles& pa
     std::vector<size_t> source(particles.size());  // the particle each position is or mirrors
     for (size_t i = 0; i < source.size(); ++i) source[i] = i;
     const double reach = params.searchRadiusVoxels * dx;
-    // Deep enough that the images' own edge, which lies about the mirrored depth beyond
-    // the wall, is farther than the narrow band from every cell inside (header).
-    const double wallReach = std::max(params.searchRadiusVoxels, params.halfWidth + 1.0) * dx;
+    // Deep enough that the images' own edge, ~0.2 voxel past the mirrored depth beyond the
+    // wall, is farther than the narrow band from every cell inside (header): the band's
+    // half width (measured: 2.5 voxels left φ 0.03 voxel off a whole drop's).
+    const double wallReach = std::max(params.searchRadiusVoxels, double(params.halfWidth)) * dx;
     const openvdb::Vec3d lo = g.min(), hi = g.min() + dx * g.cells().asVec3d();
     for (size_t p = 0; p < particles.size(); ++p) {
         const openvdb::Vec3f& x = particles.position[p];

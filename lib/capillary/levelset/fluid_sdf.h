@@ -13,7 +13,7 @@
 //    past that read the background, which step 2 sets to the largest distance it found;
 //    the curvature's stencils reach 3 voxels (measured before, 2026-12-24: κ 1–3% off at
 //    cells 0.8–1 voxel outside the surface).
-// Domain walls are planes of symmetry: particles within max(R, halfWidth + 1) voxels of
+// Domain walls are planes of symmetry: particles within max(R, halfWidth) voxels of
 // a wall are mirrored across it for step 1 (corners by every combination), so the surface
 // meets a wall at 90° instead of curling away from it where no particles are beyond, and
 // the images' own outer edge lies beyond the band of every cell inside (mirrored only R
