@@ -33,7 +33,10 @@
 //                                 beside them read 1.0e-12 J and U* 0.0024: it damped the
 //                                 spurious currents; a whole drop, randomly seeded,
 //                                 reads 4.7e-11 J after substep 200, 5.9e-12 J per
-//                                 octant, U* 0.039.) With central differences the late
+//                                 octant, U* 0.039; seeded with the octant's particles
+//                                 and their images, 6.3e-11 J per octant and U* 0.168,
+//                                 as the octant: the symmetric seed's, with the density
+//                                 correction, docs/validation.md.) With central differences the late
 //                                 peak was 4× the early one and the volume wandered
 //                                 3.9%. Asserted: the late peak below the early one,
 //                                 volume within 2%.
