@@ -63,6 +63,21 @@ public:
         }
         return c[axis] == 0 || c[axis] == cells_[axis];
     }
+    // Is it a wall face normal to `axis` (c[axis] = 0 or n, inside along the other axes)?
+    bool isWallNormalFace(const openvdb::Coord& c, int axis) const {
+        if (c[axis] != 0 && c[axis] != cells_[axis]) return false;
+        for (int a = 0; a < 3; ++a)
+            if (a != axis && (c[a] < 0 || c[a] >= cells_[a])) return false;
+        return true;
+    }
+    // The cell inside the domain whose mirror image across the walls cell c is (index
+    // −1 → 0, n → n − 1 along each axis c lies beyond; exact for c up to n cells out):
+    // the walls as planes of symmetry.
+    openvdb::Coord mirrorInside(openvdb::Coord c) const {
+        for (int a = 0; a < 3; ++a)
+            c[a] = c[a] < 0 ? -1 - c[a] : (c[a] >= cells_[a] ? 2 * cells_[a] - 1 - c[a] : c[a]);
+        return c;
+    }
     // Distance from world point x to the nearest domain wall (< 0 outside the domain),
     // or to the nearer of the two walls across `axis` only.
     double wallDistance(const openvdb::Vec3d& x, int axis) const {

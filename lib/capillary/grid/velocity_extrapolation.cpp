@@ -16,14 +16,6 @@ using openvdb::FloatGrid;
 // voxel), and 1.5 covers walls that are not on grid planes.
 constexpr double kMirroredDepthVoxels = 1.5;
 
-// A face of component a lying on a domain wall normal to a (not one beyond the domain).
-bool onWallNormalTo(const GridGeometry& g, int a, const Coord& c) {
-    if (c[a] != 0 && c[a] != g.cells()[a]) return false;
-    for (int b = 0; b < 3; ++b)
-        if (b != a && (c[b] < 0 || c[b] >= g.cells()[b])) return false;
-    return true;
-}
-
 // Step 1: a valid-mask grid (value 1 valid, 0 not) on the component's topology. A wall
 // face is closed (w = 0), but beside a fluid cell it is valid with its value, 0: what the
 // plane of symmetry a wall stands for holds there (header).
@@ -40,7 +32,7 @@ openvdb::Int32Grid::Ptr validFaces(const GridGeometry& g, int a, const FloatGrid
             Coord lo = hi;
             lo[a] -= 1;
             const bool fluidBeside = rows.row(lo) >= 0 || rows.row(hi) >= 0;
-            const bool wall = onWallNormalTo(g, a, hi);
+            const bool wall = g.isWallNormalFace(hi, a);
             it.setValue(fluidBeside && (wAcc.getValue(hi) > 0 || wall));
             if (wall && fluidBeside) u.tree().setValueOnly(hi, 0.f);
         }
@@ -82,7 +74,7 @@ size_t extendOneLayer(const GridGeometry& g, int a, FloatGrid& u, openvdb::Int32
             }
             if (count) {
                 // On a wall normal to a the symmetry makes u_a odd: 0 (header).
-                it.setValue(onWallNormalTo(g, a, c) ? 0.f : float(sum / count));
+                it.setValue(g.isWallNormalFace(c, a) ? 0.f : float(sum / count));
                 vOut.setValueOnly(c, 1);
                 ++n;
             }

@@ -87,14 +87,14 @@ bool fittedCurvature(const GridGeometry& g, const openvdb::FloatGrid::ConstAcces
     const int side = 2 * radius + 3, lo = -radius - 1;
     if (side > kMaxSide) return false;
     double cube[kMaxSide][kMaxSide][kMaxSide];
-    const Coord& N = g.cells();
     for (int i = 0; i < side; ++i)
         for (int j = 0; j < side; ++j)
             for (int l = 0; l < side; ++l) {
-                Coord q = c.offsetBy(lo + i, lo + j, lo + l);
-                for (int a = 0; a < 3; ++a)
-                    q[a] = q[a] < 0 ? -1 - q[a] : (q[a] >= N[a] ? 2 * N[a] - 1 - q[a] : q[a]);
-                cube[i][j][l] = double(p.getValue(q));
+                // The edges below leave the cube's rim along one axis at most.
+                const int rim = (i == 0 || i == side - 1) + (j == 0 || j == side - 1) +
+                                (l == 0 || l == side - 1);
+                if (rim > 1) continue;
+                cube[i][j][l] = double(p.getValue(g.mirrorInside(c.offsetBy(lo + i, lo + j, lo + l))));
             }
     auto at = [&](int i, int j, int l) { return cube[i - lo][j - lo][l - lo]; };
     Vec3d n(at(1, 0, 0) - at(-1, 0, 0), at(0, 1, 0) - at(0, -1, 0), at(0, 0, 1) - at(0, 0, -1));

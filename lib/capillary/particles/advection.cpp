@@ -33,7 +33,6 @@ void advectParticles(const GridGeometry& g, const MacVelocity& u, WallGhost wall
             for (int a = 0; a < 3; ++a) {
                 if (x[a] >= lo[a] && x[a] <= hi[a]) continue;
                 x[a] = x[a] < lo[a] ? 2 * lo[a] - x[a] : 2 * hi[a] - x[a];
-                x[a] = std::min(std::max(x[a], lo[a] + margin), hi[a] - margin);
                 particles.velocity[p][a] = -particles.velocity[p][a];
                 openvdb::Mat3s& c = particles.affine[p];
                 for (int b = 0; b < 3; ++b)

@@ -9,12 +9,15 @@
 //
 //   D_c = (β / dt) · clamp(n_c / n_0 − 1, −1, 1)
 //
-// in fluid cells at least 1.5 voxels from the surface, the walls and the solids (so that
-// every face kernel lies in the fluid; measured: counting wall cells, whose kernels read
-// 12% low, sank a resting pool by half a voxel in 0.5 s), where n_c is the particle
+// in fluid cells at least 1.5 voxels from the surface and the solids (so that every face
+// kernel lies in the fluid), where n_c is the particle
 // weight of the cell (mean trilinear mass of its six faces), n_0 = particles_per_cell
 // and β = solver.density_correction the fraction of the error removed per substep:
-// crowded cells expand, sparse cells contract. β = 0 switches it off.
+// crowded cells expand, sparse cells contract. β = 0 switches it off. Beside a domain
+// wall the kernels are whole too: the particles' mirror images fill them
+// (particles/transfers.h). Before those images (2026-12-24) the wall cells were left out:
+// their kernels read 12% low, and counting them sank a resting pool by half a voxel in
+// 0.5 s.
 #pragma once
 
 #include "capillary/geometry/solid_set.h"

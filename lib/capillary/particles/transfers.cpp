@@ -5,27 +5,6 @@
 
 namespace capillary {
 
-namespace {
-// The image of a cell beyond the domain walls: the cell inside it mirrors (index −1 → 0,
-// n → n − 1) and the reflection M (flip[b]: across the wall normal to b) that maps it.
-struct WallImage {
-    openvdb::Coord source;
-    bool flip[3] = {false, false, false};
-    bool lower[3] = {false, false, false};  // flipped across the wall at index −½
-};
-
-WallImage imageOf(const openvdb::Coord& c, const openvdb::Coord& cells) {
-    WallImage m;
-    m.source = c;
-    for (int b = 0; b < 3; ++b) {
-        if (c[b] < 0) m.source[b] = -1 - c[b], m.lower[b] = true;
-        else if (c[b] >= cells[b]) m.source[b] = 2 * cells[b] - 1 - c[b];
-        else continue;
-        m.flip[b] = true;
-    }
-    return m;
-}
-}  // namespace
 
 void particlesToGrid(const GridGeometry& g, const Particles& particles, const ParticleBins& bins,
                      WallGhost walls, Transfer transfer, MacVelocity& u, MacVelocity& mass) {
@@ -50,16 +29,20 @@ void particlesToGrid(const GridGeometry& g, const Particles& particles, const Pa
                     for (int i = lo[0]; i <= hi[0]; ++i)
                         for (int j = lo[1]; j <= hi[1]; ++j)
                             for (int k = lo[2]; k <= hi[2]; ++k) {
-                                const WallImage m = imageOf(openvdb::Coord(i, j, k), n);
-                                // Across a wall u continues by its ghost (header).
+                                // A cell beyond a wall holds the images of the cell it
+                                // mirrors; across a wall u continues by its ghost (header).
+                                const openvdb::Coord cell(i, j, k), source = g.mirrorInside(cell);
+                                bool flip[3];
                                 double sign = 1;
-                                for (int b = 0; b < 3; ++b)
-                                    if (m.flip[b] && (walls == WallGhost::NoSlip || b == a)) sign = -sign;
-                                auto [pb, pe] = reader.range(m.source);
+                                for (int b = 0; b < 3; ++b) {
+                                    flip[b] = cell[b] != source[b];
+                                    if (flip[b] && (walls == WallGhost::NoSlip || b == a)) sign = -sign;
+                                }
+                                auto [pb, pe] = reader.range(source);
                                 for (int p = pb; p < pe; ++p) {
                                     openvdb::Vec3d s = g.worldToIndex(openvdb::Vec3d(particles.position[p]));
-                                    for (int b = 0; b < 3; ++b)
-                                        if (m.flip[b]) s[b] = (m.lower[b] ? -1.0 : 2.0 * n[b] - 1) - s[b];
+                                    for (int b = 0; b < 3; ++b)  // the walls at −½ and n − ½
+                                        if (flip[b]) s[b] = (cell[b] < 0 ? -1.0 : 2.0 * n[b] - 1) - s[b];
                                     const double w = hat(s[0] - xf[0]) * hat(s[1] - xf[1]) *
                                                      hat(s[2] - xf[2]);
                                     if (w <= 0) continue;
@@ -69,7 +52,7 @@ void particlesToGrid(const GridGeometry& g, const Particles& particles, const Pa
                                         // component a, M the reflection), r = x_f − x_image.
                                         const openvdb::Mat3s& C = particles.affine[p];
                                         for (int e = 0; e < 3; ++e)
-                                            v += C(a, e) * (m.flip[e] ? -1 : 1) * (xf[e] - s[e]) * g.dx();
+                                            v += C(a, e) * (flip[e] ? -1 : 1) * (xf[e] - s[e]) * g.dx();
                                     }
                                     sumW += w;
                                     sumWU += w * sign * v;
