@@ -20,8 +20,8 @@ Retained fraction (what "still on the head" means here), per output frame at tim
   retained  = N_head(t) / N_emit(t)
 
 Every particle carries dx^3 / particles_per_cell of liquid, so these are volume ratios
-(reseeding can remove particles from cells with more than max_particles_per_cell; the
-table's "unaccounted" says how many went missing otherwise).  The same ratio from the
+(reseeding moves the excess of cells with more than max_particles_per_cell to their
+neighbours and deletes none; the table's "unaccounted" says how many went missing).  The same ratio from the
 level set `surface` (liquid fraction f = clamp(1/2 - phi_water/dx, 0, 1) summed over the
 voxels with 0 < phi_head <= 3 mm above the floor layer, over the sum outside the head)
 is given beside it: at 1 mm voxels the averaged-spheres surface of a 2-4 mm stream holds
@@ -293,7 +293,7 @@ def measure(name, d, sdf_binary, at_time=None):
     particles = [int(r["particles"]) for r in rows]
     emitted_total = int(emitted_cum[-1])
     added = sum(int(r.get("reseed_added", 0) or 0) for r in rows)
-    removed = sum(int(r.get("reseed_removed", 0) or 0) for r in rows)
+    relocated = sum(int(r.get("reseed_relocated", 0) or 0) for r in rows)
     dts = [float(r["dt"]) for r in rows]
     limits = {}
     for r in rows:
@@ -313,8 +313,8 @@ def measure(name, d, sdf_binary, at_time=None):
         "simulated_seconds": float(t_rows[-1]), "dt_min": min(dts), "dt_max": max(dts),
         "dt_limits": limits,
         "peak_particles": max(particles), "final_particles": particles[-1],
-        "emitted_particles": emitted_total, "reseed_added": added, "reseed_removed": removed,
-        "particles_unaccounted": emitted_total + added - removed - particles[-1],
+        "emitted_particles": emitted_total, "reseed_added": added, "reseed_relocated": relocated,
+        "particles_unaccounted": emitted_total + added - particles[-1],
         "frame": last["frame"], "time": last["time"], "emitted_m3": last["emitted_m3"], "on_head_m3": last["on_head_m3"],
         "on_floor": last["on_floor"], "on_head": last["on_head"], "retained": last["retained"],
         "levelset_retained": last["levelset_retained"], "series": series,
@@ -480,7 +480,7 @@ def main():
         for r in results:
             print(f"{r['variant']}: t = {r['time']:.3f} s, dt {r['dt_min']:.2e}..{r['dt_max']:.2e} s "
                   f"(limits {r['dt_limits']}), final particles {r['final_particles']}, "
-                  f"emitted {r['emitted_particles']}, reseeding +{r['reseed_added']} -{r['reseed_removed']}, "
+                  f"emitted {r['emitted_particles']}, reseeding +{r['reseed_added']} (moved {r['reseed_relocated']}), "
                   f"unaccounted {r['particles_unaccounted']}, on the floor layer {r['on_floor']} particles")
         print(f"face_pour: per-frame retained.csv in each of {out}/<variant>/, summary {out / 'summary.json'}")
         return 0

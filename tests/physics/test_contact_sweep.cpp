@@ -12,9 +12,9 @@
 // stop 1 mm from the domain's end walls), for all 2000 substeps (~106 passes, 49 ms).
 // R0/dx = 4 (0.25 mm); the time step is the CFL's with the blade's speed (the blade moves
 // ≤ cfl = 1 voxel a substep). The first pass strikes the drop (KE at its end 29% of
-// ½ m U², no particle left behind the blade in its shadow); the liquid is thrown ahead,
-// splashes to the ends and round the edge, and later passes strike what is left in the
-// stroke.
+// ½ m U²; at R0/dx = 4 no particle is left behind the blade in its shadow); the liquid is
+// thrown ahead, splashes to the ends and round the edge, and later passes strike what is
+// left in the stroke.
 #include "box_mesh.h"
 #include "drop_util.h"
 #include "spherical_cap.h"
@@ -37,8 +37,8 @@ struct Sweep {
     bool finite = true;
 };
 
-// The wiper with solver.max_particles_per_cell = maxPerCell (the default is 16).
-Sweep sweep(int maxPerCell, double dxScale = 1) {
+// The wiper at the scene defaults (max_particles_per_cell 16), on the lattice dx × dxScale.
+Sweep sweep(double dxScale) {
     const auto wall0 = std::chrono::steady_clock::now();
     const double U = 10, theta = 45, dx = dxScale * kR0 / 4;
     const double stroke = 0.0046, x0 = -0.0023;  // the blade's centre runs x0 … x0 + stroke
@@ -60,7 +60,6 @@ fluid:
   surface_tension: 0.072
   bodies:
     - sphere: {{center: [0, {2}, 0], radius: {3}}}
-solver: {{max_particles_per_cell: {7}}}
 colliders:
   - box: {{min: [-0.006, -0.001, -0.001], max: [0.006, 0.0, 0.0034], contact_angle: {4}}}
   - mesh:
@@ -69,7 +68,7 @@ colliders:
       keyframes:
 {6})",
                                          -3 * dx, dx, -Rc * std::cos(theta * M_PI / 180), Rc, theta,
-                                         blade, keys, maxPerCell);
+                                         blade, keys);
     Simulation sim(test::sceneFrom(yaml));
     const double n0 = double(sim.particles().size());
     const double v0 = sim.fluidVolume();
@@ -82,7 +81,7 @@ colliders:
     // face it can wet (plate, blade, domain walls: < 2·10⁻⁴ m²). 2.1e-4 + 1.4e-5 J.
     r.keBound = 0.5 * mass * (2 * U) * (2 * U) + 0.072 * (2 * M_PI * kR0 * kR0 + 2e-4);
     double readingDrift = 0, minDt = 1;
-    size_t keAt = 0, speedAt = 0, removed = 0;
+    size_t keAt = 0, speedAt = 0, relocated = 0;
     double kePass = 0;  // KE at the end of the first pass
     StageTimes stages;
     int n = 0;
@@ -102,7 +101,7 @@ colliders:
         r.loss = std::max(r.loss, std::abs(1 - double(s.particles) / n0));
         readingDrift = std::max(readingDrift, std::abs(s.volume - v0) / v0);
         minDt = std::min(minDt, s.dt);
-        removed += s.reseedRemoved;
+        relocated += s.reseedRelocated;
         for (size_t k = 0; k < stages.seconds.size(); ++k) stages.seconds[k] += s.seconds.seconds[k];
         for (const auto& x : sim.particles().position) r.inside += sim.solids().phi(openvdb::Vec3d(x)) < 0;
         if (sim.time() <= pass) {  // the first pass: liquid in the blade's shadow behind it
@@ -123,14 +122,14 @@ colliders:
     for (const auto& x : sim.particles().position)
         r.finite &= std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    std::printf("blade at %.0f m/s through a theta %.0f deg half drop (R0/dx %.0f, max %d particles per cell), "
+    std::printf("blade at %.0f m/s through a theta %.0f deg half drop (R0/dx %.2f, max %d particles per cell), "
                 "%d substeps = %.1f ms (%.1f passes, smallest dt %.3g s): max KE %.3g J at substep %zu "
                 "(bound %.3g J; 1/2 m U^2 = %.3g J), max speed %.3g m/s = %.2f U at substep %zu, particles "
-                "lost %.2f%% of %.0f (reseeding removed %zu), level-set volume reading drift up to %.0f%%, "
+                "lost %.2f%% of %.0f (reseeding moved %zu from crowded cells), level-set volume reading drift up to %.0f%%, "
                 "%zu particle-substeps inside a solid; first pass: KE at its end %.3g J, at most %zu "
                 "particles behind the blade in its shadow; %.0f s wall (contact_angle stage %.0f s)\n",
-                U, theta, kR0 / dx, maxPerCell, n, sim.time() * 1e3, sim.time() / pass, minDt, r.keMax, keAt,
-                r.keBound, 0.5 * mass * U * U, r.speedMax, r.speedMax / U, speedAt, 100 * r.loss, n0, removed,
+                U, theta, kR0 / dx, sim.scene().solver.maxParticlesPerCell, n, sim.time() * 1e3, sim.time() / pass, minDt, r.keMax, keAt,
+                r.keBound, 0.5 * mass * U * U, r.speedMax, r.speedMax / U, speedAt, 100 * r.loss, n0, relocated,
                 100 * readingDrift, r.inside, kePass, r.shadowMax, wall, stages[Stage::ContactAngle]);
     return r;
 }
@@ -140,50 +139,37 @@ colliders:
 // runs past it within a few substeps.
 constexpr double kSpeedBound = 30;
 
-// max_particles_per_cell 64, as the thin-plate sweep of test_moving_colliders.cpp: with
-// the default 16 the reseeding thins crowded cells and deletes liquid (the disabled test
-// below). With 64 nothing is removed, so "volume within 3%" here says only that no
-// particle is lost otherwise (out of the domain or inside a solid); the level-set volume
-// reading is no measure of a splash (+1126% measured: spray under 2 voxels reads one
+// At the default cap, three lattices (R0/dx = 4 and dx × 0.97, × 1.03), as where the cells
+// crowd depends on the lattice. Reseeding deletes nothing (it moves a crowded cell's
+// excess to its neighbours, particles/seeding.h), so "volume within 3%" says that no
+// particle is lost at all (out of the domain or inside a solid); the level-set volume
+// reading is no measure of a splash (+700% measured: spray under 2 voxels reads one
 // voxel-radius sphere per particle).
-// Measured (2026-12-13, R0/dx = 4, 2000 substeps = 48.9 ms, 106 passes): KE max 2.11e-5 J
-// at substep 14 (the first strike; bound 2.24e-4 J), max speed 19.0 m/s = 1.90 U,
-// particles lost 0 of 248, no particle inside a solid after any substep; 209–305 s wall
-// on the shared 2-core machine, 65% of it the contact-angle stage.
-// The issue's stability bounds: finite, kinetic energy and speed bounded, volume within 3%.
-void expectBounded(const Sweep& r) {
+// Measured (2026-12-24, R0/dx = 4 / × 0.97 / × 1.03, 2000 substeps ≈ 50 ms, ~108 passes):
+// particles lost 0 of 248 / 272 / 213 (reseeding moved 24 / 14 / 3 out of crowded cells),
+// KE max 2.35e-5 / 2.22e-5 / 2.32e-5 J at substep 13–14 (the first strike; bound
+// 2.24e-4 J), max speed 17.5 / 16.3 / 22.3 m/s (≤ 2.23 U), particle-substeps inside a
+// solid 0 / 0 / 1 (of ~4.5e5; the last one also when reseeding deleted, so it is the
+// push-out's, not the move's; bounded at 2), at most 0 / 15 / 0 particles in the blade's
+// shadow during the first pass, 197 / 207 / 198 s wall on the 2-core machine (two tests
+// at once), half of it the contact-angle stage.
+// Before, when reseeding deleted a crowded cell's excess: 4.84%, 14.3%, 0.00% lost
+// (2026-12-24, the domain walls exact mirrors; 0.81%, 36.8%, 0.00% the day before, with
+// the walls' drag), which is why this test set max_particles_per_cell 64 then.
+void expectBoundedAndWhole(double dxScale) {
+    const Sweep r = sweep(dxScale);
     EXPECT_TRUE(r.finite);
     EXPECT_LT(r.keMax, r.keBound);
     EXPECT_LT(r.speedMax, kSpeedBound);
     EXPECT_LT(r.loss, 0.03);
+    EXPECT_LE(r.inside, 2u);
 }
 
-TEST(ContactSweep, BladeAtTenMetresPerSecondThroughWettingDropStaysBounded) {
-    const Sweep r = sweep(64);
-    expectBounded(r);
-    EXPECT_EQ(r.inside, 0u);
+TEST(ContactSweep, BladeAtTenMetresPerSecondThroughWettingDropStaysBoundedAndWhole) {
+    expectBoundedAndWhole(1.0);
 }
-
-// The same with the default max_particles_per_cell (16), on three lattices: the issue's
-// volume bound fails on two. Measured 2026-12-24 (the domain walls exact mirrors),
-// R0/dx = 4 and dx × 0.97, × 1.03: particles lost 4.84% (12 of 248), 14.3% (39 of 272)
-// and 0.00% (of 213), every one by reseeding's thinning; KE max 2.36e-5, 2.18e-5,
-// 2.33e-5 J; on the last, 2 particle-substeps inside the blade. Before (2026-12-23,
-// 1a4a97c, the walls' drag): 0.81%, 36.8%, 0.00%.
-// Where the cells crowd (dx × 0.97, each thinned cell logged): 92 of the 100 excess
-// particles in the cell layer one in from a domain wall, in the slow liquid (0.1–0.5 m/s)
-// the blade has thrown to the domain's end and corners, the same cells crowding again
-// every few substeps; φs ≥ 3 voxels there, one excess particle within half a voxel of a
-// solid, and 0.4% of the crowded cells' particles in the push-out's sheet — not the
-// blade packing particles against its face, as first guessed (2026-12-13: 12.1%).
-// Disabled until crowded cells are resolved without deleting liquid (README,
-// limitations): the fix is in the library, not in this test's bound.
-TEST(ContactSweep, DISABLED_DefaultParticleCapKeepsVolumeWithinThreePercent) {
-    for (double scale : {1.0, 0.97, 1.03}) {
-        SCOPED_TRACE(fmt::format("dx x {}", scale));
-        expectBounded(sweep(16, scale));
-    }
-}
+TEST(ContactSweep, OnALatticeThreePercentFinerTooStaysBoundedAndWhole) { expectBoundedAndWhole(0.97); }
+TEST(ContactSweep, OnALatticeThreePercentCoarserTooStaysBoundedAndWhole) { expectBoundedAndWhole(1.03); }
 
 }  // namespace
 }  // namespace capillary

@@ -10,16 +10,16 @@
 //   free part of the ball and still emits Q·T (within one particle).
 // - A pour under gravity onto a box collider standing on the domain's floor: 1.7 s after
 //   the pour ends, the fluid volume on the level set (Simulation::fluidVolume) is Q·T
-//   within 20%, and no particle is ever inside the collider (φs > 0). Measured +16.0%,
-//   still falling (+29% at 1 s, +18% at 1.5 s). Of that, +8.6% is what the level set
-//   reads for this pool at this resolution anyway: the same pool seeded as a body at rest
-//   reads +8.6% (φf reaches into the block collider's faces). The rest: the emitted
-//   particles are not inset from the free surface as seeded bodies are (the surface lies
-//   (r − s/2)·dx above the top particles), and the falling jet stretches its particles
-//   apart (5-6 per cell in the fresh pool against 8), which the density correction only
-//   slowly undoes. The particles themselves end 7.1% below Q·T / Vp: reseeding removes
-//   the excess of cells holding more than max_particles_per_cell = 16, which the
-//   splashing pool makes (a seeded pool at rest loses none); held within 10%.
+//   within 20%, the particles × Vp are Q·T within one particle (none is deleted), and no
+//   particle is ever inside the collider (φs > 0). Measured +17.4% (2026-12-24; +16.0%
+//   when reseeding deleted the excess of crowded cells, 7.1% of the particles), still
+//   falling (+29% at 1 s, +18% at 1.5 s, measured before). Of that, +8.6% is what the
+//   level set reads for this pool at this resolution anyway: the same pool seeded as a
+//   body at rest reads +8.6% (φf reaches into the block collider's faces). The rest: the
+//   emitted particles are not inset from the free surface as seeded bodies are (the
+//   surface lies (r − s/2)·dx above the top particles), and the falling jet stretches its
+//   particles apart (5-6 per cell in the fresh pool against 8), which the density
+//   correction only slowly undoes.
 #include "physics_util.h"
 
 #include "capillary/geometry/analytic_shape.h"
@@ -52,7 +52,7 @@ fluid:
     EXPECT_EQ(sim.fluidVolume(), 0.0);
     const double dx = 0.002, Vp = dx * dx * dx / 8;
     const Shape& box = scene.fluid.emitters[0].shape;
-    size_t emitted = 0, reseedAdded = 0, reseedRemoved = 0, outside = 0, wrongVelocity = 0;
+    size_t emitted = 0, reseedAdded = 0, outside = 0, wrongVelocity = 0;
     double worst = 0, t0 = 0;
     int substeps = 0;
     test::runUntil(sim, 0.4, [&](const SubstepStats& s) {
@@ -61,7 +61,6 @@ fluid:
         if (overlap(t0, t1, start, end) == 0) EXPECT_EQ(s.emitted, 0u) << "t = " << t1;
         emitted += s.emitted;
         reseedAdded += s.reseedAdded;
-        reseedRemoved += s.reseedRemoved;
         worst = std::max(worst, std::abs(emitted * Vp - Q * overlap(0, t1, start, end)));
         // The emitted particles are the last ones, as emission is the substep's last act.
         const Particles& p = sim.particles();
@@ -83,7 +82,7 @@ fluid:
     EXPECT_LT(worst, Vp);
     EXPECT_EQ(outside, 0u);
     EXPECT_EQ(wrongVelocity, 0u);
-    EXPECT_EQ(sim.particles().size(), emitted + reseedAdded - reseedRemoved);
+    EXPECT_EQ(sim.particles().size(), emitted + reseedAdded);
 }
 
 TEST(Emitter, SphereCutByAWallAndAColliderEmitsOnlyInItsFreePart) {
@@ -154,6 +153,6 @@ colliders:
                 sim.maxParticleSpeed(), minPhi / dx);
     EXPECT_LT(std::abs(emitted * Vp - exact), Vp);
     EXPECT_NEAR(V / exact, 1.0, 0.20);
-    EXPECT_NEAR(sim.particles().size() * Vp / exact, 1.0, 0.10);
+    EXPECT_LT(std::abs(sim.particles().size() * Vp - exact), Vp);
     EXPECT_EQ(inside, 0u);
 }

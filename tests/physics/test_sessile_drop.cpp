@@ -165,14 +165,16 @@ void runStable(double theta, double volumeReadingBound) {
 }
 
 // The film: the inviscid sub-voxel film (611 particles, 0.46 voxel thick once spread)
-// reaches the far walls by 10 ms and sloshes at up to ~1 m/s, heaping; reseeding thins
-// the cells the heap crowds past max_particles_per_cell (16, the default), and that
-// deletion is what the "volume within 3%" bounds here (the particles are the
-// mass). Measured 2026-12-23 (1a4a97c) over three lattices, R0/dx = 6 and dx × 0.97,
-// × 1.03: lost 0.98%, 0.30%, 0.91% (5 crowded cells in 2000 substeps at 6, every one in
-// the layer on the plate), KE max 1.67e-8, 1.59e-8, 1.48e-8 J, level-set reading +228%,
-// +220%, +245%. (2026-12-17, before the ghosts' shear was corrected for the surface's
-// curvature: 14.7%, 7.4%, 16.0% — this test then set 64 per cell; with 64 none is lost.)
+// reaches the far walls by 10 ms and sloshes at up to ~1 m/s, heaping; the heap crowds
+// cells past max_particles_per_cell (16, the default), whose excess reseeding moves to
+// their neighbours (particles/seeding.h). The "volume within 3%" bounds the
+// particles here (they are the mass). Measured 2026-12-24 at R0/dx = 6: lost 0.00%, KE
+// max 1.8e-8 J, level-set reading +245%. When reseeding deleted the excess
+// (2026-12-23, 1a4a97c), over three lattices, R0/dx = 6 and dx × 0.97, × 1.03: lost
+// 0.98%, 0.30%, 0.91% (5 crowded cells in 2000 substeps at 6, every one in the layer on
+// the plate), KE max 1.67e-8, 1.59e-8, 1.48e-8 J, level-set reading +228%, +220%, +245%;
+// 2026-12-17, before the ghosts' shear was corrected for the surface's curvature: 14.7%,
+// 7.4%, 16.0%.
 TEST(SessileDrop, FullWettingFilmStaysBoundedForTwoThousandSubsteps) { runStable(0, 3.0); }
 TEST(SessileDrop, NeutralWallStaysBoundedForTwoThousandSubsteps) { runStable(90, 0.12); }
 

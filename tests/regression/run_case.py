@@ -39,8 +39,9 @@ DEFAULTS = {
                        "FLIP, CFL); round-off moves it well under 5%"},
     "max_speed": {"rtol": 0.10, "why": "a maximum over particles is set by a single "
                   "splash particle, so it is the noisiest metric"},
-    "particles": {"rtol": 0.02, "why": "reseeding adds/removes particles near cells "
-                  "beyond 16 per cell (adding is off by default); a few cells move the count ~1%"},
+    "particles": {"rtol": 0, "why": "no particle is created or deleted without emitters: "
+                  "reseeding adds none by default and passes a crowded cell's excess to its "
+                  "neighbours; the count is exact"},
     "fluid_cells": {"rtol": 0.02, "why": "cells under the rebuilt surface; surface "
                     "position within ~0.1 dx gives ~1% for these small bodies"},
     "centroid": {"atol_dx": 0.5, "why": "the centre of mass moves ballistically/with the "

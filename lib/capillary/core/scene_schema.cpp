@@ -251,7 +251,7 @@ std::vector<Key> declare() {
         k("solver.min_particles_per_cell", T::Integer, "", opt, "0", kNonNegative,
           "reseeding adds particles to fluid cells with fewer"),
         k("solver.max_particles_per_cell", T::Integer, "", opt, "16", kAtLeastOne,
-          "reseeding removes particles from cells with more"),
+          "reseeding moves the excess of cells with more to their emptiest neighbours"),
         k("solver.particle_radius", T::Number, "cells", opt, "1.0", kPositive,
           "particle radius r of the fluid surface (Zhu-Bridson), in voxels"),
         k("solver.particle_search_radius", T::Number, "cells", opt, "2.0", kPositive,

@@ -16,7 +16,7 @@ StatsCsv::StatsCsv(const std::string& path) : path_(path), tmp_(path + ".tmp"), 
     if (!out_) throw Error(path, "cannot open for writing");
     out_ << "step,time,dt,dt_limit,particles,fluid_cells,volume,liquid_volume,kinetic_energy,max_speed,"
             "pressure_iterations,pressure_residual,viscosity_iterations,reseed_added,"
-            "reseed_removed,emitted";
+            "reseed_relocated,emitted";
     for (int i = 0; i < int(Stage::Count); ++i) out_ << ",seconds_" << stageName(Stage(i));
     out_ << '\n';
 }
@@ -26,7 +26,7 @@ void StatsCsv::append(const SubstepStats& s) {
                         s.step, s.time, s.dt, stepLimitName(s.limit), s.particles, s.fluidCells,
                         s.volume, s.liquidVolume, s.kineticEnergy, s.maxSpeed, s.pressureIterations,
                         s.pressureResidual, s.viscosityIterations, s.reseedAdded,
-                        s.reseedRemoved, s.emitted);
+                        s.reseedRelocated, s.emitted);
     for (double t : s.seconds.seconds) out_ << fmt::format(",{:.6g}", t);
     out_ << '\n';
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace capillary {
 
@@ -114,6 +115,23 @@ void seedBodies(const GridGeometry& g, const std::vector<FluidBody>& bodies,
     }
 }
 
+namespace {
+// A particle at index-space point s carrying the grid's velocity (and, for APIC, its
+// gradient).
+void addGridParticle(const GridGeometry& g, const MacSampler& sampler, Transfer transfer,
+                     const openvdb::Vec3d& s, Particles& out) {
+    openvdb::Vec3f v;
+    openvdb::Mat3s C = openvdb::Mat3s::zero();
+    for (int a = 0; a < 3; ++a) {
+        openvdb::Vec3d grad;
+        v[a] = float(sampler.component(a, s, &grad));
+        if (transfer == Transfer::Apic)
+            for (int b = 0; b < 3; ++b) C(a, b) = float(grad[b] / g.dx());
+    }
+    out.add(openvdb::Vec3f(g.indexToWorld(s)), v, C);
+}
+}  // namespace
+
 ReseedCounts reseedParticles(const GridGeometry& g, const ParticleBins& bins,
                              const openvdb::FloatGrid& phi, const openvdb::MaskGrid& band,
                              const MacVelocity& u, WallGhost walls, const SolidSet& solids,
@@ -126,37 +144,64 @@ ReseedCounts reseedParticles(const GridGeometry& g, const ParticleBins& bins,
     auto phiAcc = phi.getConstAccessor();
     ParticleBins::Reader reader = bins.reader();
     MacSampler sampler(u, g, walls);
-    const double dx = g.dx();
-    // Cells with particles: thin out the crowded ones.
+    // Crowded cells: each particle past the first maxPerCell moves to the emptiest
+    // neighbour (of 26) in the domain that lies at least as deep in the liquid (φf at its
+    // centre no higher than the crowded cell's) and holds fewer than maxPerCell, at a free
+    // sample point there, carrying the grid velocity; with no such neighbour it stays.
+    // Nothing is deleted.
+    auto change = openvdb::Int32Grid::create(0);  // particles moved in (+) and out (−)
+    auto changeAcc = change->getAccessor();
+    const double margin = 0.05 * g.dx();  // from the solids, as advection keeps particles
+    auto load = [&](const openvdb::Coord& c) { return reader.count(c) + changeAcc.getValue(c); };
     for (auto it = bins.counts().cbeginValueOn(); it; ++it) {
         const openvdb::Coord c = it.getCoord();
         auto [b, e] = reader.range(c);
-        for (int p = b + maxPerCell; p < e; ++p) keep[size_t(p)] = 0, ++counts.removed;
+        for (int p = b + maxPerCell; p < e; ++p) {
+            openvdb::Coord best;
+            openvdb::Vec3d bestPoint;
+            const float depthHere = phiAcc.getValue(c);
+            int fewest = std::numeric_limits<int>::max();  // the best neighbour's load
+            for (int dz = -1; dz <= 1; ++dz)
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        const openvdb::Coord n = c.offsetBy(dx, dy, dz);
+                        if ((dx == 0 && dy == 0 && dz == 0) || !g.insideDomain(n)) continue;
+                        const int have = load(n);
+                        if (have >= maxPerCell || have >= fewest) continue;
+                        if (phiAcc.getValue(n) > depthHere) continue;  // towards the surface
+                        // A free point of the neighbour (outside every solid).
+                        bool found = false;
+                        openvdb::Vec3d s;
+                        for (int i = 0; i < perCell && !found; ++i) {
+                            s = samplePointInCell(n, (have + i) % perCell, perCell, ~step);
+                            found = solids.empty() || solids.phi(g.indexToWorld(s)) >= margin;
+                        }
+                        if (!found) continue;
+                        best = n, bestPoint = s, fewest = have;
+                    }
+            if (fewest == std::numeric_limits<int>::max()) continue;  // nowhere emptier
+            keep[size_t(p)] = 0;
+            changeAcc.setValue(c, changeAcc.getValue(c) - 1);
+            changeAcc.setValue(best, changeAcc.getValue(best) + 1);
+            addGridParticle(g, sampler, transfer, bestPoint, added);
+            ++counts.relocated;
+        }
     }
     // Deep fluid cells (band voxels with φf <= −depth) that are short of particles.
     for (auto it = band.cbeginValueOn(); it; ++it) {
         const openvdb::Coord c = it.getCoord();
         if (phiAcc.getValue(c) > -depth) continue;
         if (!g.insideDomain(c)) continue;
-        const int have = reader.count(c);
+        const int have = load(c);
         if (have >= minPerCell) continue;
         for (int n = have; n < perCell; ++n) {
             const openvdb::Vec3d s = samplePointInCell(c, n, perCell, step + 1);
-            const openvdb::Vec3d x = g.indexToWorld(s);
-            if (!solids.empty() && solids.phi(x) <= 0) continue;
-            openvdb::Vec3f v;
-            openvdb::Mat3s C = openvdb::Mat3s::zero();
-            for (int a = 0; a < 3; ++a) {
-                openvdb::Vec3d grad;
-                v[a] = float(sampler.component(a, s, &grad));
-                if (transfer == Transfer::Apic)
-                    for (int bb = 0; bb < 3; ++bb) C(a, bb) = float(grad[bb] / dx);
-            }
-            added.add(openvdb::Vec3f(x), v, C);
+            if (!solids.empty() && solids.phi(g.indexToWorld(s)) <= 0) continue;
+            addGridParticle(g, sampler, transfer, s, added);
             ++counts.added;
         }
     }
-    if (counts.removed) particles.compact(keep);
+    if (counts.relocated) particles.compact(keep);
     for (size_t i = 0; i < added.size(); ++i)
         particles.add(added.position[i], added.velocity[i], added.affine[i]);
     return counts;

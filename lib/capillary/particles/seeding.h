@@ -14,11 +14,23 @@
 // within 0.05 voxel). Box faces on the domain walls or against a collider are not inset.
 //
 // Reseeding (after grid→particle): a cell whose centre lies at least `depth` inside the
-// fluid and that holds
-// fewer than `minPerCell` particles gets new ones up to `particlesPerCell`, carrying
-// the grid velocity (and, for APIC, its gradient); a cell holding more than
-// `maxPerCell` keeps its first `maxPerCell` (in sorted order). Random numbers come from
-// a hash of (cell, step), so reseeding is the same for any number of threads.
+// fluid and that holds fewer than `minPerCell` particles gets new ones up to
+// `particlesPerCell`, carrying the grid velocity (and, for APIC, its gradient).
+// A cell holding more than `maxPerCell` keeps its first `maxPerCell` (in sorted order)
+// and passes each particle past them to the emptiest of its 26 neighbours in the domain
+// that lies at least as deep in the liquid (φf at its centre no higher than the crowded
+// cell's) and holds fewer than `maxPerCell`, at a sample point there at least 0.05 voxel
+// outside the solids, carrying the grid velocity there; with no such neighbour the
+// particle stays, and the cell holds more than `maxPerCell`. No particle is deleted:
+// equal-mass particles are the liquid's mass, and thinning crowded cells deleted it where
+// the density correction does not reach (beside solids and in sheets under 3 voxels
+// thick: a 10 m/s blade through a wetting drop lost 14% of it on one lattice,
+// 2026-12-24, the face pour 29% of what it poured, 2026-12-23; README, limitations).
+// Never towards the surface: moved into the empty outer cells (φf just below 0, the
+// surface lying r beyond the particles), 24 particles in 360 substeps raised bumps
+// whose capillary kick doubled a relaxing cube's kinetic energy (test_drop_stability.cpp).
+// Random numbers come from a hash of (cell, step), so reseeding is the same for any
+// number of threads.
 #pragma once
 
 #include "capillary/core/scene.h"
@@ -45,7 +57,7 @@ double seedingInset(double particleRadiusVoxels, int particlesPerCell, double dx
 void seedBodies(const GridGeometry& g, const std::vector<FluidBody>& bodies,
                 const SolidSet& solids, int particlesPerCell, double inset, Particles& particles);
 
-struct ReseedCounts { size_t added = 0, removed = 0; };
+struct ReseedCounts { size_t added = 0, relocated = 0; };
 
 ReseedCounts reseedParticles(const GridGeometry& g, const ParticleBins& bins,
                              const openvdb::FloatGrid& phi, const openvdb::MaskGrid& band,

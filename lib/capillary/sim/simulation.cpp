@@ -258,7 +258,7 @@ void Simulation::gridToParticles(double dt, SubstepStats& stats) {
         scene_.solver.particlesPerCell, scene_.solver.minParticlesPerCell,
         scene_.solver.maxParticlesPerCell, reseedDepth, uint64_t(step_), particles_);
     stats.reseedAdded = rc.added;
-    stats.reseedRemoved = rc.removed;
+    stats.reseedRelocated = rc.relocated;
     if (!emitters_.empty())
         stats.emitted = emitters_.emit(time_, time_ + dt, solids_, uint64_t(step_), particles_).added;
 }

@@ -39,7 +39,7 @@ struct SubstepStats {
     int pressureIterations = 0;
     double pressureResidual = 0;
     int viscosityIterations = 0;  // 0 when the scene has no viscosity
-    size_t reseedAdded = 0, reseedRemoved = 0;
+    size_t reseedAdded = 0, reseedRelocated = 0;  // reseeding (particles/seeding.h)
     size_t emitted = 0;         // particles added by fluid.emitters (particles/emitters.h)
     StageTimes seconds;
 };
