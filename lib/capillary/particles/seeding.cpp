@@ -132,40 +132,37 @@ void addGridParticle(const GridGeometry& g, const MacSampler& sampler, Transfer 
 }
 }  // namespace
 
-ReseedCounts reseedParticles(const GridGeometry& g, const ParticleBins& bins,
-                             const openvdb::FloatGrid& phi, const openvdb::MaskGrid& band,
-                             const MacVelocity& u, WallGhost walls, const SolidSet& solids,
-                             Transfer transfer,
-                             int perCell, int minPerCell, int maxPerCell, double depth,
-                             uint64_t step, Particles& particles) {
-    ReseedCounts counts;
-    std::vector<char> keep(particles.size(), 1);
-    Particles added;
+namespace {
+// Crowded cells: each particle past the first maxPerCell moves to the emptiest neighbour
+// (of 26) in the domain that lies at least as deep in the liquid (φf at its centre no
+// higher than the crowded cell's) and holds fewer than maxPerCell, at a free sample point
+// there, carrying the grid velocity; with no such neighbour it stays. Marks the moved
+// particles in `keep`, appends their replacements to `added`, and records each cell's
+// change of count in `change`. Returns the number moved.
+size_t passOnCrowdedExcess(const GridGeometry& g, const ParticleBins& bins,
+                           const openvdb::FloatGrid& phi, const MacSampler& sampler,
+                           const SolidSet& solids, Transfer transfer, int perCell, int maxPerCell,
+                           uint64_t step, openvdb::Int32Grid& change, std::vector<char>& keep,
+                           Particles& added) {
     auto phiAcc = phi.getConstAccessor();
+    auto changeAcc = change.getAccessor();
     ParticleBins::Reader reader = bins.reader();
-    MacSampler sampler(u, g, walls);
-    // Crowded cells: each particle past the first maxPerCell moves to the emptiest
-    // neighbour (of 26) in the domain that lies at least as deep in the liquid (φf at its
-    // centre no higher than the crowded cell's) and holds fewer than maxPerCell, at a free
-    // sample point there, carrying the grid velocity; with no such neighbour it stays.
-    // Nothing is deleted.
-    auto change = openvdb::Int32Grid::create(0);  // particles moved in (+) and out (−)
-    auto changeAcc = change->getAccessor();
     const double margin = 0.05 * g.dx();  // from the solids, as advection keeps particles
     auto load = [&](const openvdb::Coord& c) { return reader.count(c) + changeAcc.getValue(c); };
+    size_t moved = 0;
     for (auto it = bins.counts().cbeginValueOn(); it; ++it) {
         const openvdb::Coord c = it.getCoord();
+        const float depthHere = phiAcc.getValue(c);
         auto [b, e] = reader.range(c);
         for (int p = b + maxPerCell; p < e; ++p) {
             openvdb::Coord best;
             openvdb::Vec3d bestPoint;
-            const float depthHere = phiAcc.getValue(c);
             int fewest = std::numeric_limits<int>::max();  // the best neighbour's load
-            for (int dz = -1; dz <= 1; ++dz)
+            for (int dz = -1; dz <= 1; ++dz)  // x fastest: the first of equals wins
                 for (int dy = -1; dy <= 1; ++dy)
                     for (int dx = -1; dx <= 1; ++dx) {
                         const openvdb::Coord n = c.offsetBy(dx, dy, dz);
-                        if ((dx == 0 && dy == 0 && dz == 0) || !g.insideDomain(n)) continue;
+                        if (n == c || !g.insideDomain(n)) continue;
                         const int have = load(n);
                         if (have >= maxPerCell || have >= fewest) continue;
                         if (phiAcc.getValue(n) > depthHere) continue;  // towards the surface
@@ -176,23 +173,42 @@ ReseedCounts reseedParticles(const GridGeometry& g, const ParticleBins& bins,
                             s = samplePointInCell(n, (have + i) % perCell, perCell, ~step);
                             found = solids.empty() || solids.phi(g.indexToWorld(s)) >= margin;
                         }
-                        if (!found) continue;
-                        best = n, bestPoint = s, fewest = have;
+                        if (found) best = n, bestPoint = s, fewest = have;
                     }
-            if (fewest == std::numeric_limits<int>::max()) continue;  // nowhere emptier
+            if (fewest == std::numeric_limits<int>::max()) continue;  // nowhere to go
             keep[size_t(p)] = 0;
             changeAcc.setValue(c, changeAcc.getValue(c) - 1);
             changeAcc.setValue(best, changeAcc.getValue(best) + 1);
             addGridParticle(g, sampler, transfer, bestPoint, added);
-            ++counts.relocated;
+            ++moved;
         }
     }
+    return moved;
+}
+}  // namespace
+
+ReseedCounts reseedParticles(const GridGeometry& g, const ParticleBins& bins,
+                             const openvdb::FloatGrid& phi, const openvdb::MaskGrid& band,
+                             const MacVelocity& u, WallGhost walls, const SolidSet& solids,
+                             Transfer transfer,
+                             int perCell, int minPerCell, int maxPerCell, double depth,
+                             uint64_t step, Particles& particles) {
+    ReseedCounts counts;
+    std::vector<char> keep(particles.size(), 1);
+    Particles added;
+    MacSampler sampler(u, g, walls);
+    auto change = openvdb::Int32Grid::create(0);  // particles moved in (+) and out (−)
+    counts.relocated = passOnCrowdedExcess(g, bins, phi, sampler, solids, transfer, perCell,
+                                           maxPerCell, step, *change, keep, added);
     // Deep fluid cells (band voxels with φf <= −depth) that are short of particles.
+    auto phiAcc = phi.getConstAccessor();
+    auto changeAcc = change->getConstAccessor();
+    ParticleBins::Reader reader = bins.reader();
     for (auto it = band.cbeginValueOn(); it; ++it) {
         const openvdb::Coord c = it.getCoord();
         if (phiAcc.getValue(c) > -depth) continue;
         if (!g.insideDomain(c)) continue;
-        const int have = load(c);
+        const int have = reader.count(c) + changeAcc.getValue(c);
         if (have >= minPerCell) continue;
         for (int n = have; n < perCell; ++n) {
             const openvdb::Vec3d s = samplePointInCell(c, n, perCell, step + 1);
