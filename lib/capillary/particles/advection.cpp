@@ -10,7 +10,7 @@ constexpr int kPushOutPasses = 4;  // enough for the corner of three solids
 
 void advectParticles(const GridGeometry& g, const MacVelocity& u, WallGhost walls,
                      const SolidSet& solids, double dt, Particles& particles) {
-    const double dx = g.dx(), eps = 0.05 * dx, margin = 1e-4 * dx;
+    const double dx = g.dx(), eps = kSolidClearanceVoxels * dx, margin = 1e-4 * dx;
     openvdb::Vec3d lo = g.min(), hi = g.min() + dx * g.cells().asVec3d();
     tbb::parallel_for(tbb::blocked_range<size_t>(0, particles.size(), 1024), [&](const auto& r) {
         MacSampler s(u, g, walls);

@@ -19,6 +19,10 @@
 
 namespace capillary {
 
+// ε in voxels: how far outside the solids particles are kept (the push-out's target, and
+// where reseeding may move a crowded cell's excess, particles/seeding.h).
+constexpr double kSolidClearanceVoxels = 0.05;
+
 // `walls`: how u continues past the domain walls (grid/mac_velocity.h).
 void advectParticles(const GridGeometry& g, const MacVelocity& u, WallGhost walls,
                      const SolidSet& solids, double dt, Particles& particles);

@@ -1,6 +1,7 @@
 #include "capillary/particles/seeding.h"
 
 #include "capillary/geometry/analytic_shape.h"
+#include "capillary/particles/advection.h"
 
 #include <algorithm>
 #include <cmath>
@@ -130,9 +131,7 @@ void addGridParticle(const GridGeometry& g, const MacSampler& sampler, Transfer 
     }
     out.add(openvdb::Vec3f(g.indexToWorld(s)), v, C);
 }
-}  // namespace
 
-namespace {
 // Crowded cells: each particle past the first maxPerCell moves to the emptiest neighbour
 // (of 26) in the domain that lies at least as deep in the liquid (φf at its centre no
 // higher than the crowded cell's) and holds fewer than maxPerCell, at a free sample point
@@ -147,7 +146,7 @@ size_t passOnCrowdedExcess(const GridGeometry& g, const ParticleBins& bins,
     auto phiAcc = phi.getConstAccessor();
     auto changeAcc = change.getAccessor();
     ParticleBins::Reader reader = bins.reader();
-    const double margin = 0.05 * g.dx();  // from the solids, as advection keeps particles
+    const double margin = kSolidClearanceVoxels * g.dx();  // as advection keeps particles
     auto load = [&](const openvdb::Coord& c) { return reader.count(c) + changeAcc.getValue(c); };
     size_t moved = 0;
     for (auto it = bins.counts().cbeginValueOn(); it; ++it) {
