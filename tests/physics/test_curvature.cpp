@@ -272,3 +272,39 @@ TEST(Curvature, AcrossAWallIsTheNormalCurvaturePerpendicularToTheContactLine) {
         }
     }
 }
+
+// Streams and droplets thinner than the fit's reach (radius + 1 = 3 voxels): the surface
+// is no height over its tangent plane across the stencil, so the differences stand. The
+// fit refitted less its quartic read a cylinder of 1.5 voxels at 0.66/R and a sphere of
+// 1 voxel at −0.42·2/R on average, some cells concave (measured 2026-12-24, before the
+// cut-over); the differences read 0.90–1.22/R (cylinders) and 0.69–1.00·2/R (spheres)
+// from 1 to 3 voxels. Asserted: every cell convex (κ > 0) from 1 voxel up, the mean
+// within 25% of the shape's curvature from 1.5 voxels up, and from 4 voxels (the fit's
+// again) within 1%.
+TEST(Curvature, ThinStreamsAndDropletsStayConvex) {
+    const double dx = 1e-4;
+    for (double Rv : {1.0, 1.5, 2.0, 2.5, 3.0, 4.0}) {
+        for (int axis : {2, -1}) {
+            const double R = Rv * dx, dimension = axis < 0 ? 2 : 1;
+            const GridGeometry g = geometryAround(12 * dx, dx);
+            const auto phi = exactSdf(g, R, axis);
+            const auto kappa = computeCurvature(g, *phi, {});
+            double mean = 0, least = 1e30;
+            int n = 0;
+            auto k = kappa->getConstAccessor();
+            for (auto it = phi->cbeginValueOn(); it; ++it) {
+                if (std::abs(*it) >= dx) continue;
+                if (axis >= 0 && std::abs(g.transform()->indexToWorld(it.getCoord())[axis]) > 8 * dx) continue;
+                const double v = k.getValue(it.getCoord()) * R / dimension;
+                mean += v, least = std::min(least, v), ++n;
+            }
+            mean /= std::max(n, 1);
+            const char* shape = axis < 0 ? "sphere" : "cylinder";
+            std::printf("%s R = %.1f dx: %d cells, mean kappa R/%g = %.3f, least %.3f\n", shape, Rv, n,
+                        dimension, mean, least);
+            ASSERT_GT(n, 20) << shape << " R = " << Rv;
+            EXPECT_GT(least, 0.0) << shape << " R = " << Rv << " dx";
+            if (Rv >= 1.5) EXPECT_NEAR(mean, 1.0, Rv >= 4 ? 0.01 : 0.25) << shape << " R = " << Rv << " dx";
+        }
+    }
+}

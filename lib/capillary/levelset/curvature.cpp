@@ -136,6 +136,17 @@ bool fittedCurvature(const GridGeometry& g, const openvdb::FloatGrid::ConstAcces
     const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(A.selfadjointView<Eigen::Lower>());
     if (ldlt.info() != Eigen::Success || !ldlt.isPositive() || ldlt.rcond() < 1e-8) return false;
     Eigen::Matrix<double, 6, 1> x = ldlt.solve(rhs);
+    // A surface is a height over its tangent plane only out to its own radius: a stream
+    // or droplet of radius R < radius + 1 voxels has crossings on its far side in the
+    // stencil, and the quartic's series, (ρ/R)⁴ there, is no longer small. Measured on
+    // exact shapes (2026-12-24), the refit then reads a cylinder of 1.5 voxels at 0.66/R
+    // and a sphere of 1 voxel at −0.42·2/R (a convex droplet read as concave); the
+    // paraboloid alone reads them 1.5× high. So where the first fit's largest principal
+    // curvature times the reach is ≥ 1 the differences stand (within ±20% there).
+    {
+        const double mid = x[3] + x[5], dev = std::hypot(x[3] - x[5], x[4]);  // eigenvalues of H: mid ± dev
+        if ((std::abs(mid) + dev) * (radius + 1) >= 1) return false;
+    }
     // The quartic a sphere or a cylinder adds to the paraboloid, h = ½ ρᵀHρ + (ρᵀHρ)(ρᵀH²ρ)/8
     // (exact to fourth order for both), from the first fit's Hessian H: the crossings'
     // heights less it, refitted with the same matrix (see the header).

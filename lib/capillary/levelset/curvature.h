@@ -39,7 +39,13 @@
 // Near a domain wall the crossings are read from φf's mirror image, which is what the
 // walls' symmetry means (fluid_sdf.h).
 // The fit needs ≥ 10 crossings and a well-conditioned system (rcond ≥ 1e-8); where it
-// has not (a thin sheet, a droplet of a few voxels) the differences stand. On an exact
+// has not (a thin sheet, a droplet of a few voxels) the differences stand. They stand
+// too where the first fit's largest principal curvature times the stencil's reach
+// (r + 1 voxels) is ≥ 1: a stream or droplet thinner than the reach is no height over
+// its tangent plane there, and the quartic's series fails — it read a cylinder of 1.5
+// voxels at 0.66/R and a sphere of 1 voxel at −0.42·2/R (concave), which held a stream
+// on the unwetted face of cases/face-pour; the differences read such shapes within
+// −31%…+22% and always convex (test_curvature.cpp, ThinStreamsAndDropletsStayConvex). On an exact
 // sphere of 8 voxels it is within 0.1% of 2/R on average (tests/physics/test_curvature.cpp).
 // The tent is squared because a flat one (weights down to ⅓ at r) let a whole drop's
 // surface roughen over 1000 substeps (its liquid volume grew 9%); squared, it stays
