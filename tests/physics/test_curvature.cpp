@@ -13,7 +13,8 @@
 // fails the 1% at 8 voxels. Central differences (fit_radius 0) measure the level set
 // through the cell, a sphere of radius R + φ for an exact distance: κ = 2/(R + φ) there,
 // within 1% on average and 3% everywhere (truncation error O(dx²/R²)). The clamp must
-// bound |κ| at limit/dx.
+// bound |κ| at limit/dx. Streams and droplets thinner than the fit's reach get the
+// differences, and must read convex and within 25% (ThinStreamsAndDropletsStayConvex).
 // Across a wetting wall (the ghosts' shear, levelset/fluid_sdf.h) the fit also reports the
 // normal curvature in the direction across the wall: 1/R for a cylinder lying on the wall
 // or a sphere cut by it, 0 for a cylinder standing on it (its axis is that direction);
