@@ -63,7 +63,7 @@ openvdb::FloatGrid::Ptr exactSdf(const GridGeometry& g, double R, int axis,
 }
 
 struct Stats {
-    double mean = 0, maxRelErr = 0;
+    double mean = 0, maxRelErr = 0, least = 1e30;  // least: the smallest κ/expected
     int n = 0;
 };
 
@@ -85,6 +85,7 @@ Stats compare(const openvdb::FloatGrid& phi, const openvdb::FloatGrid& kappa, do
         EXPECT_TRUE(k.probeValue(it.getCoord(), v)) << "no curvature at " << it.getCoord();
         s.mean += v / expected;
         s.maxRelErr = std::max(s.maxRelErr, std::abs(v / expected - 1));
+        s.least = std::min(s.least, v / expected);
         ++s.n;
     }
     s.mean /= std::max(1, s.n);
@@ -290,16 +291,10 @@ TEST(Curvature, ThinStreamsAndDropletsStayConvex) {
             const GridGeometry g = geometryAround(12 * dx, dx);
             const auto phi = exactSdf(g, R, axis);
             const auto kappa = computeCurvature(g, *phi, {});
-            double mean = 0, least = 1e30;
-            int n = 0;
-            auto k = kappa->getConstAccessor();
-            for (auto it = phi->cbeginValueOn(); it; ++it) {
-                if (std::abs(*it) >= dx) continue;
-                if (axis >= 0 && std::abs(g.transform()->indexToWorld(it.getCoord())[axis]) > 8 * dx) continue;
-                const double v = k.getValue(it.getCoord()) * R / dimension;
-                mean += v, least = std::min(least, v), ++n;
-            }
-            mean /= std::max(n, 1);
+            const Stats st = compare(*phi, *kappa, dx, R, dimension, axis, /*axialCells=*/8,
+                                     /*atSurface=*/true);
+            const double mean = st.mean, least = st.least;
+            const int n = st.n;
             const char* shape = axis < 0 ? "sphere" : "cylinder";
             std::printf("%s R = %.1f dx: %d cells, mean kappa R/%g = %.3f, least %.3f\n", shape, Rv, n,
                         dimension, mean, least);

@@ -142,7 +142,7 @@ bool fittedCurvature(const GridGeometry& g, const openvdb::FloatGrid::ConstAcces
     // exact shapes (2026-12-24), the refit then reads a cylinder of 1.5 voxels at 0.66/R
     // and a sphere of 1 voxel at −0.42·2/R (a convex droplet read as concave); the
     // paraboloid alone reads them 1.5× high. So where the first fit's largest principal
-    // curvature times the reach is ≥ 1 the differences stand (within ±20% there).
+    // curvature times the reach is ≥ 1 the differences stand (−31% … +22% there, convex).
     {
         const double mid = x[3] + x[5], dev = std::hypot(x[3] - x[5], x[4]);  // eigenvalues of H: mid ± dev
         if ((std::abs(mid) + dev) * (radius + 1) >= 1) return false;
