@@ -15,10 +15,10 @@
 // wall's ghost rather than reading the missing lattice point outside as 0:
 //   FreeSlip: even mirror, u(−s) = u(s): constant, no normal gradient (zero shear stress);
 //   NoSlip:   odd mirror,  u(−s) = −u(s): linear to zero on the wall.
-// Measured before (ghost 0, 2026-12-24): a slab of water sliding at 0.1 m/s along a
-// free-slip floor or ceiling had the particles within half a voxel of the wall move at
-// 0.076 m/s; with the even ghost 0.1000 (tests/physics/test_wall_slip.cpp). The
-// component normal to a wall needs none: its samples lie on the wall.
+// A zero ghost would drag the particles within half a voxel of a free-slip wall; with the
+// even ghost a slab sliding at 0.1 m/s along a floor or ceiling keeps 0.1 m/s there
+// (tests/physics/test_wall_slip.cpp asserts it to 1e-5). The component normal to a wall
+// needs none: its samples lie on the wall.
 #pragma once
 
 #include "capillary/grid/grid_geometry.h"

@@ -10,15 +10,16 @@
 //    (breadth-first, Bridson 2015 §4.4). In the first layer — the faces that particles
 //    just beyond φf = 0 sample — a neighbour with a valid face behind it offers the
 //    linear extrapolation 2u₁ − u₂, so a linear field (rigid rotation, shear) is
-//    continued exactly (measured: with plain averaging a spinning free ball lost 6% of
-//    its APIC angular momentum in 100 substeps); later layers average (stable).
+//    continued exactly (plain averaging would cost a spinning free ball part of its APIC
+//    angular momentum, tests/physics/test_angular_momentum.cpp); later layers average
+//    (stable).
 //    Faces never reached are set to 0. A domain wall stands for a plane of symmetry:
 //    the faces on it of the component normal to it are valid beside a fluid cell and
 //    filled elsewhere with 0, the value the mirrored fluid gives them, so that the faces
 //    beside a wall are continued as they would be with the mirror image beyond it
-//    (measured, 2026-12-24: an octant drop's extrapolated faces, which particles at its
-//    surface sample, differed from the whole drop's by up to 30%; without the fill the
-//    wall faces took their inside neighbours' mean and passed it on).
+//    (without the fill the wall faces would take their inside neighbours' mean and pass
+//    it on, and an octant drop's surface faces would differ from the whole drop's;
+//    tests/physics/test_symmetry_planes.cpp).
 // 3. Solid constraint: on faces inside a solid (w_f = 0) and on domain walls, the normal
 //    part of the velocity relative to the solid is removed,
 //        u ← u − ((u − u_s)·n) n,
@@ -28,9 +29,8 @@
 //    ghost, whose tangential part has no normal gradient at the wall (zero shear
 //    stress), in place of step 2's linear continuation 2u₁ − u₂ — a shear continued
 //    into a wall, which at a concave edge (floor and wall) grows from transfer to
-//    transfer: measured on a puddle in a tray translating at 0.5 m/s, the linear
-//    ghost let its speed relative to the tray reach 17.7% of the tray's (rms 1.69%),
-//    the mirror 0.87% (rms 0.18%), docs/validation.md. (Simplified: the image's
+//    transfer (a puddle in a translating tray drifts relative to it; docs/validation.md,
+//    "Moving mesh colliders"). (Simplified: the image's
 //    velocity is taken whole, not relative to the solid there, so a rotating solid's
 //    ω × 2φs n between face and image is not corrected — at most 3 voxels × ω.)
 //    With `noSlip` (a viscous fluid)

@@ -8,9 +8,9 @@
 // push out of one may end in the other). One that ends beyond a domain wall is reflected
 // back across it, its velocity's normal part and APIC matrix with it: a wall stands for a
 // plane of symmetry (grid/mac_velocity.h), beyond which the particle's image would enter
-// as it leaves. (Before 2026-12-24 it was clamped to ε inside, which also moved the
-// particles seeded within ε of a wall and so broke an octant drop's symmetry with the
-// whole drop, tests/physics/test_symmetry_planes.cpp.) Nothing is deleted here.
+// as it leaves. (It is not clamped to ε inside: that would also move the particles seeded
+// within ε of a wall and break an octant drop's symmetry with the whole drop,
+// tests/physics/test_symmetry_planes.cpp.) Nothing is deleted here.
 #pragma once
 
 #include "capillary/geometry/solid_set.h"

@@ -3,7 +3,7 @@
 // FLIP particles move in a field that is divergence-free on the MAC grid but not
 // pointwise (trilinear interpolation), so over many substeps they drift apart in some
 // places and crowd in others; a particle-defined surface then gains or loses volume
-// (measured: a 2 s dam break at 15 cells per column grew ~30% with no correction).
+// (tens of percent in a 2 s dam break with no correction, docs/validation.md).
 // Following the particle-density correction of Kugelstadt et al. 2019 (and Houdini's
 // "preserve volume"), the pressure solve is given a target divergence
 //
@@ -15,9 +15,9 @@
 // and β = solver.density_correction the fraction of the error removed per substep:
 // crowded cells expand, sparse cells contract. β = 0 switches it off. Beside a domain
 // wall the kernels are whole too: the particles' mirror images fill them
-// (particles/transfers.h). Before those images (2026-12-24) the wall cells were left out:
-// their kernels read 12% low, and counting them sank a resting pool by half a voxel in
-// 0.5 s.
+// (particles/transfers.h), so the wall cells are counted like any other (without the
+// images their kernels would read low and sink a resting pool; docs/validation.md,
+// "Domain walls as exact planes of symmetry").
 #pragma once
 
 #include "capillary/geometry/solid_set.h"

@@ -49,8 +49,8 @@ bool faceAgainstSolid(const GridGeometry& g, const SolidSet& solids, const Shape
 
 // The body shrunk by `inset` (m) wherever its surface is a free surface; a box face on or
 // beyond a domain wall, or backed by a collider, stays where it is (the fluid SDF meets
-// walls exactly, mirrored; insetting a face pressed against a collider left the cells
-// along it without particles, air pockets at p = 0 inside the water).
+// walls exactly, mirrored; insetting a face pressed against a collider would leave the
+// cells along it without particles, air pockets at p = 0 inside the water).
 Shape insetShape(const GridGeometry& g, const SolidSet& solids, Shape s, double inset) {
     if (s.kind == ShapeKind::Sphere) {
         s.radius = std::max(0.0, s.radius - inset);

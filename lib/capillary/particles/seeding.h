@@ -8,10 +8,10 @@
 // The candidates fill the body inset by `inset` = (r − s/2)·dx (seedingInset) from its
 // free surfaces: the averaged-sphere fluid surface lies r (solver.particle_radius) beyond
 // the outermost particle centres, which sit s/2 inside the body (s the particle spacing,
-// dx/∛particlesPerCell). Seeding the full body put the surface 0.73 voxel outside it at
-// r = 1 (a 2 mm drop at 8 voxels per radius became 2.18 mm, its Laplace pressure and
-// Rayleigh period 8% and 14% off); inset, the surface starts on the body's (measured:
-// within 0.05 voxel). Box faces on the domain walls or against a collider are not inset.
+// dx/∛particlesPerCell). Inset, the surface starts on the body's; seeding the full body
+// would put it about 0.7 voxel outside at r = 1 (a drop too large, its Laplace pressure
+// and Rayleigh period off; docs/validation.md, first table). Box faces on the domain
+// walls or against a collider are not inset.
 //
 // Reseeding (after grid→particle): a cell whose centre lies at least `depth` inside the
 // fluid and that holds fewer than `minPerCell` particles gets new ones up to
@@ -22,13 +22,13 @@
 // cell's) and holds fewer than `maxPerCell`, at a sample point there at least 0.05 voxel
 // outside the solids, carrying the grid velocity there; with no such neighbour the
 // particle stays, and the cell holds more than `maxPerCell`. No particle is deleted:
-// equal-mass particles are the liquid's mass, and thinning crowded cells deleted it where
-// the density correction does not reach (beside solids and in sheets under 3 voxels
-// thick: a 10 m/s blade through a wetting drop lost 14% of it on one lattice,
-// 2026-12-24, the face pour 29% of what it poured, 2026-12-23; README, limitations).
-// Never towards the surface: moved into the empty outer cells (φf just below 0, the
-// surface lying r beyond the particles), 24 particles in 360 substeps raised bumps
-// whose capillary kick doubled a relaxing cube's kinetic energy (test_drop_stability.cpp).
+// equal-mass particles are the liquid's mass, and thinning crowded cells would delete it
+// where the density correction does not reach (beside solids and in sheets under 3
+// voxels thick, e.g. a fast blade through a wetting drop or a pour; docs/validation.md,
+// "Crowded cells pass their excess on"). Never towards the surface: particles moved into
+// the empty outer cells (φf just below 0, the surface lying r beyond the particles) raise
+// bumps whose capillary kick pumps a relaxing cube's kinetic energy
+// (tests/physics/test_drop_stability.cpp).
 // Random numbers come from a hash of (cell, step), so reseeding is the same for any
 // number of threads.
 #pragma once
