@@ -40,9 +40,9 @@ openvdb::FloatGrid::Ptr solidDistanceNear(const GridGeometry& g, const SolidSet&
 
 // φf on the voxels within `margin` of phiS's (26-neighbour dilation): all the stage reads
 // and writes, since a solid voxel's redistanced value depends only on φf within its own
-// distance of the surface. Sweeping the whole band walked the liquid's surface far from
-// any wall too (a drop at 32 voxels per radius: the stage 123 → 79 ms a substep with the
-// clip, the results equal to 5e-6 voxel; docs/performance.md). What the clip disturbs
+// distance of the surface. Sweeping the whole band would also walk the liquid's surface
+// far from any wall, at a cost and with no change to the result (docs/performance.md).
+// What the clip disturbs
 // lies at the region's edge, `margin` voxels from every phiS voxel: leaves outside the
 // region are dropped (reading φf's positive background, air, even inside the liquid),
 // and the sweeps' seeds there read the clipped neighbours' ±FLT_MAX. A sweep carries
@@ -71,7 +71,7 @@ openvdb::FloatGrid::Ptr extrapolateContactAngle(const GridGeometry& g,
 
     // Algorithm 1 reads φf up to depth·dx into the solid; the particle SDF is a distance
     // only ~1.5 voxels out (its redistancing's band), so fast sweeping carries it out
-    // (tools::maskSdf into the solid voxels alone was measured wrong by up to 4 voxels).
+    // (tools::maskSdf into the solid voxels alone is not used: it is off by up to 4 voxels).
     // Both sweeps run on φf near the solids only; values past `margin` voxels are clamped
     // in the write-back below (a solid voxel that far from the surface, or cut off from it
     // in the clipped region, reads a saturated distance of the right sign).
@@ -113,9 +113,8 @@ openvdb::FloatGrid::Ptr extrapolateContactAngle(const GridGeometry& g,
 
     // Redistance (the construction is a distance only along the contact line's normal
     // plane), then smooth inside the solid near its surface. Only inside: smoothing the
-    // liquid's own surface near the wall too (|φs| ≤ band) shifted it against the
-    // particles there, and a θ = 90° hemisphere blew up (2.3 m/s in 3 ms, against
-    // 0.17 m/s without smoothing).
+    // liquid's own surface near the wall too (|φs| ≤ band) would shift it against the
+    // particles there, and a θ = 90° hemisphere diverges.
     if (FloatGrid::Ptr r = tools::sdfToSdf(*wet, /*isoValue=*/0.f, /*nIter=*/1)) wet = r;
     if (params.smoothingIterations > 0) {
         FloatGrid::Ptr alpha = FloatGrid::create(0.f);
@@ -134,9 +133,9 @@ openvdb::FloatGrid::Ptr extrapolateContactAngle(const GridGeometry& g,
     // The stage changes φf only inside the solids (φs ≤ 0): everywhere else the particle
     // SDF stands as stage 3 left it. The redistancing also rewrites, and prunes, the values
     // stage 3 left inactive, which the other stages read; and written back into the liquid
-    // cells beside the wall too, it moved the liquid's own crossings there and read the
-    // wall column's curvature at a third of the meniscus's (a 30° slot meniscus at 10
-    // cells settled at 26.7°; written back into the solid only, 29.5°: docs/validation.md).
+    // cells beside the wall too, it would move the liquid's own crossings there and read
+    // the wall column's curvature at a third of the meniscus's (a 30° slot meniscus
+    // settles too wetting: docs/validation.md).
     // Only the solid voxels join φf's topology (phiS is not read past here, so it keeps
     // those alone): the band's voxels outside the solids keep stage 3's activity, and no
     // inactive ±background value turns active there.

@@ -27,21 +27,20 @@
 // solid surface"): the continuation meets the wall unevenly and its kinks would show in
 // the curvature. Only the solid voxels (φs ≤ 0) take the result: the liquid's own
 // surface, outside the solid, is left as stage 3 built it (contact_angle.cpp says why).
-// The default is no pass: measured on the quarter sessile drop at 10 voxels per radius
-// (θ = 60°, tests/physics/test_sessile_drop.cpp, before the ghost particles were sheared,
-// levelset/fluid_sdf.h), one pass raised the time-mean apparent angle from 74° to 86° —
-// the pass rounds the continuation's corner at the contact line and reads as a less
-// wetting wall.
+// The default is no pass: a pass rounds the continuation's corner at the contact line,
+// which reads as a less wetting wall (a 60° sessile drop's apparent angle rises by
+// degrees; tests/physics/test_sessile_drop.cpp, docs/validation.md).
 //
 // One change to the talk's algorithm: the tangential distance d is read at the wall.
 // The talk takes d = √(φf² − φs²) from the voxel's own φf, which is a only where the
 // particle surface ends exactly at the wall, and beneath the liquid clamps it to 0 (line
 // 3), writing cos θ · φs — at θ = 90° exactly 0, the surface itself, where the continued
 // plane should read a sin θ + cos θ φs with a < 0. Our particle surface reaches ~½–1
-// voxel into the wall (spheres of one voxel radius), so d came out short on the dry side
-// too. Measured on a θ = 90° hemisphere (10 voxels per radius) the talk's values pulled
-// the continuation ½ voxel into the liquid, the contact-line curvature went negative,
-// and the drop spread and blew up within 2 ms (1.5 m/s). Here a is read from φf at the
+// voxel into the wall (spheres of one voxel radius), so d comes out short on the dry side
+// too. The talk's form is not used because on a θ = 90° hemisphere (10 voxels per
+// radius) it pulls the continuation ½ voxel into the liquid, the contact-line curvature
+// goes negative, and the drop spreads and diverges within milliseconds
+// (docs/validation.md, "Contact angle and sessile drops"). Here a is read from φf at the
 // wall point above the voxel, x − φs n, by one Newton step along the wall:
 // a = φf(wall) / |∇t φf(wall)|, the tangential slope |∇t φf| clamped to [sin θ, 1].
 // On the dry side of a surface that ends at the wall φf(wall) = a and the slope is 1;
@@ -50,16 +49,16 @@
 // it through the wall at θ — φf(wall) = a sin θ and the slope is sin θ. Either way the
 // result is a sin θ + cos θ φs, the distance to the plane at θ through the contact line,
 // continuous there and straight down at 90°. (Reading a = φf(wall) on the dry side, as
-// the talk's geometry suggests, counts sin θ twice behind a ghost-continued surface: the
-// continuation then ran at atan(sin²θ / cos θ) — 35° for 45°, 16° for 30° — and a
-// meniscus in a slot settled at 36° for 45° (the capillary rise 15% high).) Beneath a
+// the talk's geometry suggests, would count sin θ twice behind a ghost-continued surface:
+// the continuation would run at atan(sin²θ / cos θ) — 35° for 45°, 16° for 30° — and a
+// meniscus in a slot settle far too wetting, the capillary rise too high.) Beneath a
 // drop the slope is ~0 and the clamp makes the term φf(wall), negative: liquid.
 //
 // Past 90°: the talk stops at 90° because its d is an unsigned distance (DESIGN.md).
 // Read at the wall, the tangential term is signed, and the same formula is the plane at
 // θ for θ ∈ (90°, 180°] too — it then runs beneath the liquid, and the solid under the
-// contact line reads air (hydrophobic). Stable on the 120° sessile drop (apparent
-// 117.1° at 8 voxels per radius, tests/physics/test_sessile_drop.cpp).
+// contact line reads air (hydrophobic). Stable on the 120° sessile drop
+// (tests/physics/test_sessile_drop.cpp asserts its mean angle within 5° of 120°).
 //
 // Simplification, the talk's: the continuation is a plane — it ignores the wall's own
 // curvature within the depth.

@@ -109,8 +109,8 @@ bool fittedCurvature(const GridGeometry& g, const openvdb::FloatGrid::ConstAcces
     crossings.clear();
     // The crossings on the cube's edges within the tent (|d| < radius + 1): along a, the
     // edges from −radius − 1 to radius + 1, so that the set is its own mirror image (with
-    // the edges from −radius only, the fit leaned towards +a: a whole drop's κ differed
-    // by 16 1/m of 1280 between mirror cells, measured 2026-12-24).
+    // the edges from −radius only, the fit would lean towards +a and a whole drop's κ
+    // would differ between mirror cells).
     for (int a = 0; a < 3; ++a) {
         const Coord e(a == 0, a == 1, a == 2);
         for (int i = -radius - e[0]; i <= radius; ++i)
@@ -138,11 +138,11 @@ bool fittedCurvature(const GridGeometry& g, const openvdb::FloatGrid::ConstAcces
     Eigen::Matrix<double, 6, 1> x = ldlt.solve(rhs);
     // A surface is a height over its tangent plane only out to its own radius: a stream
     // or droplet of radius R < radius + 1 voxels has crossings on its far side in the
-    // stencil, and the quartic's series, (ρ/R)⁴ there, is no longer small. Measured on
-    // exact shapes (2026-12-24), the refit then reads a cylinder of 1.5 voxels at 0.66/R
-    // and a sphere of 1 voxel at −0.42·2/R (a convex droplet read as concave); the
-    // paraboloid alone reads them 1.5× high. So where the first fit's largest principal
-    // curvature times the reach is ≥ 1 the differences stand (−31% … +22% there, convex).
+    // stencil, and the quartic's series, (ρ/R)⁴ there, is no longer small: on such shapes
+    // the refit reads far low (a convex droplet of 1 voxel as concave) and the paraboloid
+    // alone far high. So where the first fit's largest principal curvature times the reach
+    // is ≥ 1 the differences stand (−31% … +22% there, convex;
+    // tests/physics/test_curvature.cpp, ThinStreamsAndDropletsStayConvex).
     {
         const double mid = x[3] + x[5], dev = std::hypot(x[3] - x[5], x[4]);  // eigenvalues of H: mid ± dev
         if ((std::abs(mid) + dev) * (radius + 1) >= 1) return false;

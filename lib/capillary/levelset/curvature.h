@@ -13,9 +13,9 @@
 // tools::Filter::mean (3³ box, not renormalised: κ = ∇·(∇φ/|∇φ|) does not need |∇φ| = 1):
 // the particle SDF is bumpy at the particle spacing and second differences amplify the
 // bumps. Each pass moves a convex surface inward by ~dx²/(3R), biasing κ up by ~1% per
-// pass at R = 8 voxels. Measured on a running drop it destabilises the flow (the volume
-// grew 80% in 540 substeps with one pass), so the default is 0; LevelSetFilter::gaussian,
-// which renormalises, was worse (17% error on an exact sphere).
+// pass at R = 8 voxels. The default is 0 because on a running drop even one pass
+// destabilises the flow (docs/surface-tension.md §4); LevelSetFilter::gaussian, which
+// renormalises, is not used because it reads an exact sphere's κ worse still.
 //
 // Then, with `fitRadius` r > 0 (the default, 2), κ at each cell is that of a paraboloid
 // fitted by weighted least squares to the interface crossings — the points θ along the
@@ -23,34 +23,32 @@
 // (a cube; squared tent weights), in the frame of the normal at the cell: the mean
 // curvature of the surface at its point nearest the cell, the same for every cell beside
 // it. Why not the differences: the particle surface is bumpy at the particle spacing,
-// and the differences' κ, nonlinear in φ, turns those bumps into a bias — its mean on a
-// resting drop is 15–25% above 2/R (docs/surface-tension.md §4c), and the Laplace jump of
-// a whole drop was +7.7% at R/dx = 8 and +14% at 16. A fit is linear in the crossings'
-// heights, so the bumps average out, with the spurious currents 5–10× lower (§6 there).
+// and the differences' κ, nonlinear in φ, turns those bumps into a bias well above 2/R on
+// a resting drop (docs/surface-tension.md §4c). A fit is linear in the crossings'
+// heights, so the bumps average out and the spurious currents are several times lower
+// (§6 there).
 // A paraboloid is not a sphere: fitted alone, it misses the sphere's ρ⁴/(8R³) and reads κ
-// high by O((r/R)²) — +2.2% on an exact sphere of 8 voxels, +1.7% on a cylinder, +2.0% on
-// the concave cylinder of a 45° meniscus 10 cells across (7 voxels), which set that
-// meniscus's pressure 2° of contact angle too wetting. So the fit is done twice: the
-// second time the crossings' heights less the quartic (ρᵀHρ)(ρᵀH²ρ)/8 implied by the
-// first fit's Hessian H (in the frame's u, v), exact to fourth order for spheres and
-// cylinders; one pass, on the same normal matrix, takes those to +0.05%, +0.09% and
-// −0.04% (a second pass changes them by < 0.2%). The Laplace jump of a drop then reads
-// +1.2% at R/dx = 8 and +0.6% at 16, octant or whole (+3.4–3.9% and +1.3% before).
-// Near a domain wall the crossings are read from φf's mirror image, which is what the
+// high by O((r/R)²), about 2% at 8 voxels on spheres and cylinders, convex or concave —
+// enough to set a 45° meniscus's pressure 2° of contact angle too wetting. So the fit is
+// done twice: the second time the crossings' heights less the quartic
+// (ρᵀHρ)(ρᵀH²ρ)/8 implied by the first fit's Hessian H (in the frame's u, v), exact to
+// fourth order for spheres and cylinders. One pass, on the same normal matrix, suffices
+// (a second changes κ by < 0.2%); the numbers are in docs/validation.md, "Surface
+// tension". Near a domain wall the crossings are read from φf's mirror image, which is what the
 // walls' symmetry means (fluid_sdf.h).
 // The fit needs ≥ 10 crossings and a well-conditioned system (rcond ≥ 1e-8); where it
 // has not (a thin sheet, a droplet of a few voxels) the differences stand. They stand
 // too where the first fit's largest principal curvature times the stencil's reach
 // (r + 1 voxels) is ≥ 1: a stream or droplet thinner than the reach is no height over
-// its tangent plane there, and the quartic's series fails — it read a cylinder of 1.5
-// voxels at 0.66/R and a sphere of 1 voxel at −0.42·2/R (concave), which held a stream
-// on the unwetted face of cases/face-pour; the differences read such shapes within
-// −31%…+22% and always convex (test_curvature.cpp, ThinStreamsAndDropletsStayConvex). On an exact
-// sphere of 8 voxels it is within 0.1% of 2/R on average (tests/physics/test_curvature.cpp).
-// The tent is squared because a flat one (weights down to ⅓ at r) let a whole drop's
-// surface roughen over 1000 substeps (its liquid volume grew 9%); squared, it stays
-// within 2%. r = 1 finds too few crossings (κ noisier, +2.8% and U* 0.29 at R/dx = 8);
-// r = 3 smooths too much (the same roughening).
+// its tangent plane there, and the quartic's series fails (a droplet of 1 voxel reads
+// concave, which would hold a stream on the unwetted face of cases/face-pour); the
+// differences read such shapes within −31%…+22% and always convex
+// (tests/physics/test_curvature.cpp, ThinStreamsAndDropletsStayConvex). On an exact sphere
+// of 8 voxels the fit's mean is within 1% of 2/R (asserted in the same file).
+// The tent is squared because a flat one (weights down to ⅓ at r) lets a whole drop's
+// surface roughen over 1000 substeps and its liquid volume grow; r = 1 finds too few
+// crossings (κ noisier) and r = 3 smooths too much (the same roughening);
+// docs/surface-tension.md §6.
 // |κ| is clamped to limit/dx. A voxel grid cannot represent a surface more curved than a
 // sphere about one voxel in radius (κ = 2/dx, the default limit); larger values come from
 // single particles and sheet edges where the SDF is not a distance at all, and left

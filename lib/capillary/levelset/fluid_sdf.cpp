@@ -94,7 +94,7 @@ openvdb::FloatGrid::Ptr buildFluidSdf(const GridGeometry& g, const Particles& pa
     const double reach = params.searchRadiusVoxels * dx;
     // Deep enough that the images' own edge, ~0.2 voxel past the mirrored depth beyond the
     // wall, is farther than the narrow band from every cell inside (header): the band's
-    // half width (measured: 2.5 voxels left φ 0.03 voxel off a whole drop's).
+    // half width (a shallower mirror leaves φ off a whole drop's).
     const double wallReach = std::max(params.searchRadiusVoxels, double(params.halfWidth)) * dx;
     const openvdb::Vec3d lo = g.min(), hi = g.min() + dx * g.cells().asVec3d();
     for (size_t p = 0; p < particles.size(); ++p) {
@@ -135,7 +135,7 @@ openvdb::FloatGrid::Ptr buildFluidSdf(const GridGeometry& g, const Particles& pa
     FloatGrid::Ptr sdf = tools::sdfToSdf(*phi, /*isoValue=*/0.f, /*nIter=*/1);
     if (!sdf) sdf = phi;
     // 3. The band outside the surface: the averaged spheres reach only R − r beyond the
-    // outermost particles (1–1.7 voxels measured), and the cells past it read the
+    // outermost particles (about 1–1.7 voxels), and the cells past it read the
     // background, which the redistancing sets to the largest distance it found. The
     // curvature's stencils reach 3 voxels, so the band is grown outward to `halfWidth`.
     const int grow = params.halfWidth - int(std::floor(params.searchRadiusVoxels - params.radiusVoxels));
