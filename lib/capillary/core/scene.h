@@ -69,9 +69,9 @@
 //                                      is off by default: the density correction keeps
 //                                      the spacing, and adding near the surface grows it)
 //     particle_radius: voxels = 1.0   (r of the Zhu-Bridson fluid surface; 1.0 keeps every
-//                                      particle inside φf < 0, measured against 0.6 which
-//                                      fits the seeded shape better but lets particles
-//                                      cross the surface and jitter at 2-4 cm/s)
+//                                      particle inside φf < 0, where 0.6 fits the seeded
+//                                      shape better but lets particles cross the surface
+//                                      and jitter)
 //     particle_search_radius: voxels = 2.0   (R >= particle_radius)
 //     pressure_rtol: = 1e-8           (default KSP rtol; -pressure_ksp_rtol overrides)
 //     viscosity_rtol: = 1e-6          (default KSP rtol; -viscosity_ksp_rtol overrides)

@@ -356,9 +356,9 @@ openvdb::FloatGrid::Ptr MeshSdf::buildBand(const openvdb::math::Transform& trans
         }
         // Fluid-locally, every leaf of the region is computed, also those no triangle is
         // near (one query each, by the leaf-skip below): their sign must come from the
-        // mesh. Left to signedFloodFill, a partial band's far tiles took the sign of
-        // whatever leaf preceded them (measured: a drop above head.off's crown read as
-        // inside the head, and seeding kept 438 of its 2 584 particles).
+        // mesh. Left to signedFloodFill, a partial band's far tiles would take the sign
+        // of whatever leaf preceded them (a drop above head.off's crown can read as
+        // inside the head, and seeding then drops most of its particles).
         if (region)
             for (auto it = region->cbeginLeaf(); it; ++it)
                 if (!it->isEmpty()) tree.touchLeaf(it->origin());

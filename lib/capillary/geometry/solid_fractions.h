@@ -11,9 +11,9 @@
 // A corner with φs ≤ 0 counts as inside, and |φs| below solidSurfaceTolerance(dx) is
 // snapped to 0 first: a face lying in a solid's surface (an analytic box whose side is
 // on a grid plane) is then closed, whatever sign the roundoff of the corner positions
-// gives φs there (measured: ±1e-18 m made the x-faces on a tray's side walls fully open
-// on one row and 1/3 open on the next, so that the cells inside the walls — air to the
-// free surface — drained the puddle at 0.2 m/s in its first substep). A face that only
+// gives φs there (without the snap a roundoff of ±1e-18 m can leave the faces on a
+// tray's side walls open on some rows, and the cells inside the walls — air to the free
+// surface — drain the puddle). A face that only
 // touches a solid along an edge or at a corner still has zero solid area.
 #pragma once
 

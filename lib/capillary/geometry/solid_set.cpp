@@ -74,9 +74,9 @@ bool SolidSet::hasMeshes() const {
 // A static mesh's band is kept while the fluid stays inside the region it was built
 // for; when the fluid leaves it, the band is rebuilt over the union of the old region
 // and the new fluid grown by kStaticMarginVoxels, so that a moving drop does not trigger
-// a rebuild every substep (each costs ~2 µs per band voxel, docs/performance.md). Only
-// the new fluid is grown: growing the union compounded the margin at every rebuild, and
-// a pour down head.off covered the whole domain within 35 substeps (22 s per substep).
+// a rebuild every substep (the cost per band voxel is in docs/performance.md). Only the
+// new fluid is grown: growing the union would compound the margin at every rebuild, and
+// a pour down head.off would cover the whole domain within a few dozen substeps.
 void SolidSet::moveStatic(Solid& s, const openvdb::MaskGrid& where) {
     constexpr int kStaticMarginVoxels = 8;  // one leaf
     if (s.covered) {

@@ -34,8 +34,8 @@
 // (ρᵀHρ)(ρᵀH²ρ)/8 implied by the first fit's Hessian H (in the frame's u, v), exact to
 // fourth order for spheres and cylinders. One pass, on the same normal matrix, suffices
 // (a second changes κ by < 0.2%); the numbers are in docs/validation.md, "Surface
-// tension". Near a domain wall the crossings are read from φf's mirror image, which is what the
-// walls' symmetry means (fluid_sdf.h).
+// tension". Near a domain wall the crossings are read from φf's mirror image, which is
+// what the walls' symmetry means (fluid_sdf.h).
 // The fit needs ≥ 10 crossings and a well-conditioned system (rcond ≥ 1e-8); where it
 // has not (a thin sheet, a droplet of a few voxels) the differences stand. They stand
 // too where the first fit's largest principal curvature times the stencil's reach

@@ -43,9 +43,8 @@
 // calibrated, not derived: δ = ½ (the default) is the value that puts the slot's menisci
 // (tests/physics/test_slot_meniscus.cpp) near 30°, 45° and 60° for the default particle
 // radius (1 voxel) and stage 4 written back into the solid only (docs/validation.md).
-// A simplification: κ⊥ is
-// the previous substep's, read at the particle's cell (the paraboloid fit's, or the
-// central differences' where the fit does not run).
+// A simplification: κ⊥ is the previous substep's, read at the particle's cell (the
+// paraboloid fit's, or the central differences' where the fit does not run).
 // The result is a level set (GRID_LEVEL_SET, negative inside, world units) whose narrow
 // band is `halfWidth` voxels on each side; farther inside, values are −background.
 #pragma once

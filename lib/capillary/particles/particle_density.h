@@ -3,7 +3,7 @@
 // FLIP particles move in a field that is divergence-free on the MAC grid but not
 // pointwise (trilinear interpolation), so over many substeps they drift apart in some
 // places and crowd in others; a particle-defined surface then gains or loses volume
-// (tens of percent in a 2 s dam break with no correction, docs/validation.md).
+// (without a correction a dam break's grows markedly within seconds).
 // Following the particle-density correction of Kugelstadt et al. 2019 (and Houdini's
 // "preserve volume"), the pressure solve is given a target divergence
 //

@@ -248,7 +248,7 @@ void Simulation::gridToParticles(double dt, SubstepStats& stats) {
                                scene_.solver.flipRatio, particles_);
     // Only where the surface is farther than a kernel radius (r + R voxels): nearer, the
     // averaged-sphere surface moves with every particle added, and filling its edge
-    // cells grows the liquid without bound (measured: a dam break filled its box).
+    // cells grows the liquid without bound (a dam break would fill its box).
     // (capped half a voxel inside the SDF's narrow band, beyond which φf reads −band).
     const double reseedDepth =
         std::min(scene_.solver.particleRadius + scene_.solver.particleSearchRadius,

@@ -10,12 +10,11 @@
 //   dt_cap = c √(ρ dx³ / (2πσ))        c = solver.capillary_cfl, default 1
 // Brackbill's bound is c = 1 with the mean density of the two fluids; a free surface has
 // no air mass, the mean is ρ/2, and the bound would be c = 1/√2 for an exact explicit
-// scheme. Measured with the fitted curvature (static drop, R = 8 voxels, the same 186 ms
-// at each c; docs/surface-tension.md §0): the volume stays within 0.5% and the kinetic
-// energy decays at every c from 0.25 to 4; U* at the end is 0.0016, 0.0018, 0.0038,
-// 0.0069, 0.066 at c = 0.25, 0.5, 1, 2, 4. 1 is the default: half the substeps of 0.5 at
-// a U* still below 0.004. (With central-difference curvature, fit_radius 0, c = 1 let the
-// volume wander by 14.8%; such scenes should set 0.25–0.5.)
+// scheme. With the fitted curvature a static drop (R = 8 voxels) keeps its volume within
+// 0.5% and its kinetic energy decays at every c from 0.25 to 4, the spurious currents
+// growing with c (docs/surface-tension.md §0). 1 is the default: half the substeps of
+// 0.5 with spurious currents still small. (With central-difference curvature,
+// fit_radius 0, c = 1 lets the volume wander; such scenes should set 0.25–0.5.)
 // Frame: dt ≤ time to the next frame; when that is less than two steps the remainder is
 // halved, so the frame does not end on a sliver of a step.
 // max_substeps: dt ≥ frameLength / maxSubsteps; when this floor wins the CFL condition

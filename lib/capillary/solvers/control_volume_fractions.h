@@ -19,8 +19,8 @@
 // measures the shear over the liquid part of its volume only, θ·dx, while the ghost
 // difference of the viscosity solve spans the same θ·dx; the energy μ V (Δu/(θ dx))²
 // with V = θ is then the exact wall shear work μ Δu²/(θ dx²). Counting the solid part as
-// liquid makes the wall drag 1/θ times too strong (measured: plane Poiseuille flow with
-// the plates a quarter voxel off the face lattice, 5% slow at 16 cells across).
+// liquid makes the wall drag 1/θ times too strong (plane Poiseuille flow with the plates
+// off the face lattice runs slow; tests/physics/test_viscosity.cpp, PlanePoiseuilleProfile).
 #pragma once
 
 #include "capillary/geometry/solid_set.h"

@@ -9,7 +9,7 @@
 //
 // Rows are split over the ranks by PetscSplitOwnership; each rank sets only its own.
 // The object owns every PETSc handle it creates, so an exception (a failed solve)
-// releases them too. Simplified until the MPI issue: the simulation state is replicated,
+// releases them too. Simplification: the simulation state is replicated on every rank,
 // so the solution is gathered to every rank (gatherSolution).
 #pragma once
 

@@ -27,8 +27,8 @@
 // velocity there).
 //
 // The matrix is a PETSc MATAIJ on PETSC_COMM_WORLD; each rank assembles the rows of
-// its ownership range. Simplified until the MPI issue: every rank holds the whole
-// simulation state (replicated), so the solution is gathered to all ranks for (2).
+// its ownership range. Simplification: every rank holds the whole simulation state
+// (replicated), so the solution is gathered to all ranks for (2).
 #pragma once
 
 #include "capillary/geometry/solid_set.h"

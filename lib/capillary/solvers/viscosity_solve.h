@@ -48,11 +48,10 @@
 // The matrix is a PETSc MATAIJ on PETSC_COMM_WORLD, option prefix `viscosity_`, solved
 // by CG. The default preconditioner follows the system's stiffness, the viscous number
 // r = ν_max dt/dx² (ν_max = μ × the largest roughness multiplier / ρ): Jacobi when
-// r ≤ kJacobiUpTo = 100, where the system is close to its mass matrix (measured at 128³:
-// Jacobi 5–15× cheaper than BoomerAMG from water up to r = 16, 124 against 20
-// iterations there), BoomerAMG above (a stiff μ = 1000 Pa·s column at r = 2e4: Jacobi
-// did not converge in 1000 iterations, BoomerAMG took ~350). `-viscosity_pc_type`
-// overrides either way (docs/performance.md). Rows are ordered voxel by voxel
+// r ≤ kJacobiUpTo = 100, where the system is close to its mass matrix and Jacobi is
+// several times cheaper than BoomerAMG; BoomerAMG above, where Jacobi may not converge
+// (a stiff μ = 1000 Pa·s column). `-viscosity_pc_type` overrides either way; the
+// timings are in docs/performance.md. Rows are ordered voxel by voxel
 // (u, v, w of one voxel consecutive), leaf by leaf.
 #pragma once
 
