@@ -10,6 +10,7 @@
 //   capillary-run                                   # built-in default scene into ./out
 //   capillary-run cases/dam-break/scene.yaml --out /tmp/dam --set solver.cfl=0.5
 //   capillary-run scene.yaml -pressure_ksp_monitor -pressure_pc_type gamg -log_view
+//   capillary-run --help-scene --format markdown > docs/scene-reference.md
 //
 // PETSc options (anything from the first single-dash option on, e.g. -pressure_…,
 // -log_view) are passed to PETSc; they come after the driver's own arguments.
@@ -36,7 +37,7 @@ int main(int argc, char** argv) {
 
     // 2. Our arguments.
     CLI::App app{"capillary-run: simulate a capillary scene"};
-    std::string scenePath, outDir;
+    std::string scenePath, outDir, helpFormat = "text";
     std::vector<std::string> overrides;
     bool quiet = false, helpScene = false;
     app.add_option("scene", scenePath, "scene YAML file (default: the built-in dam break)");
@@ -47,12 +48,19 @@ int main(int argc, char** argv) {
     app.footer("PETSc options (-pressure_ksp_monitor, -pressure_pc_type gamg, -log_view, ...)\n"
                "come after the driver's own arguments and are passed to PETSc.");
     app.add_flag("--quiet", quiet, "no progress on stderr");
-    app.add_flag("--help-scene", helpScene, "list every scene key with unit, default and help");
+    CLI::Option* helpSceneFlag =
+        app.add_flag("--help-scene", helpScene, "list every scene key with unit, default and help");
+    app.add_option("--format", helpFormat,
+                   "--help-scene as text (one key a line) or markdown (docs/scene-reference.md)")
+        ->check(CLI::IsMember({"text", "markdown"}))
+        ->needs(helpSceneFlag)
+        ->capture_default_str();
     std::vector<char*> ourArgv;
     for (auto& s : ours) ourArgv.push_back(s.data());
     CLI11_PARSE(app, int(ourArgv.size()), ourArgv.data());
     if (helpScene) {
-        fmt::print("{}", capillary::sceneSchemaHelp());
+        fmt::print("{}", helpFormat == "markdown" ? capillary::sceneSchemaMarkdown()
+                                                   : capillary::sceneSchemaHelp());
         return 0;
     }
 

@@ -232,4 +232,8 @@ const std::string& defaultSceneYaml();
 // Every declared key with type, unit, default, range and help, one per line.
 std::string sceneSchemaHelp();
 
+// The same as a Markdown reference (docs/scene-reference.md): an introduction, then one
+// section per top-level key with a table of key, type, unit, default, range and meaning.
+std::string sceneSchemaMarkdown();
+
 }  // namespace capillary

@@ -430,28 +430,103 @@ std::string closest(const std::string& word, const std::vector<std::string>& can
 
 }  // namespace schema
 
+namespace {
+
+const char* shortTypeName(schema::Type t) {
+    static const char* const names[] = {"number", "integer", "string", "enum",
+                                        "vec3",   "list",    "map"};
+    return names[int(t)];
+}
+
+// What the scene gets when it leaves `k` out: "required", "[]" for lists, "" for none.
+std::string defaultOf(const schema::Key& k) {
+    if (k.required) return "required";
+    if (k.type == schema::Type::List) return "[]";
+    return k.def;
+}
+
+// The values `k` accepts beyond its type: a numeric range, enum choices, or the keys of a
+// list's elements (its shape keys); empty when the type says it all.
+std::vector<std::string> allowedOf(const schema::Key& k) {
+    if (k.type == schema::Type::Number || k.type == schema::Type::Integer) return {k.range.str()};
+    if (k.type == schema::Type::Enum) return k.choices;
+    std::vector<std::string> names;
+    if (k.type == schema::Type::List)
+        for (const schema::Key* c : schema::children(k.path + "[]")) names.push_back(c->name());
+    return names;
+}
+
+// Text that GitHub-flavoured Markdown shows as written inside a table cell.
+std::string markdownCell(const std::string& s) {
+    std::string out;
+    for (const char c : s) {
+        if (c == '|') out += "\\|";
+        else if (c == '*') out += "\\*";
+        else if (c == '<') out += "&lt;";
+        else out += c;
+    }
+    return out;
+}
+
+// Code spans take no backslash escapes; only the table's own `|` needs one.
+std::string markdownCode(const std::string& s) {
+    if (s.empty()) return "";
+    std::string out = "`";
+    for (const char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c);
+    return out + "`";
+}
+
+}  // namespace
+
 std::string sceneSchemaHelp() {
     std::string out = fmt::format("# {:<37} {:<8} {:<8} {:<14} {:<22} {}\n", "key", "type", "unit",
                                   "default", "range", "help");
     for (const schema::Key& k : schema::keys()) {
-        static const char* const shortNames[] = {"number", "integer", "string", "enum",
-                                                 "vec3",   "list",    "map"};
-        const std::string def = k.required                     ? "required"
-                                : k.type == schema::Type::List ? "[]"
-                                : k.def.empty()                ? "-"
-                                                               : k.def;
-        std::string range = "-";
-        if (k.type == schema::Type::Number || k.type == schema::Type::Integer)
-            range = k.range.str();
-        if (k.type == schema::Type::Enum) range = fmt::format("{}", fmt::join(k.choices, "|"));
-        if (k.type == schema::Type::List) {
-            std::vector<std::string> shapes;
-            for (const schema::Key* c : schema::children(k.path + "[]"))
-                shapes.push_back(c->name());
-            range = fmt::format("{}", fmt::join(shapes, "|"));
+        const std::string def = defaultOf(k);
+        const std::vector<std::string> allowed = allowedOf(k);
+        out += fmt::format("{:<39} {:<8} {:<8} {:<14} {:<22} {}\n", k.path, shortTypeName(k.type),
+                           k.unit.empty() ? "-" : k.unit, def.empty() ? "-" : def,
+                           allowed.empty() ? "-" : fmt::format("{}", fmt::join(allowed, "|")),
+                           k.help);
+    }
+    return out;
+}
+
+std::string sceneSchemaMarkdown() {
+    std::string out =
+        "# Scene reference\n\n"
+        "Every key a scene file may hold, generated from the declared schema\n"
+        "(`lib/capillary/core/scene_schema.cpp`) by\n"
+        "`capillary-run --help-scene --format markdown > docs/scene-reference.md`.\n\n"
+        "- Scenes are YAML in SI units (m, s, kg, Pa, N/m); angles are in degrees, and a unit\n"
+        "  of *cells* counts voxels of `domain.dx`.\n"
+        "- An unknown key, a wrong type or a value outside its range is an error naming the\n"
+        "  file, the line and the key, before anything is written.\n"
+        "- `capillary-run SCENE.yaml --set key.path=value` overrides a key, the value read as\n"
+        "  YAML (`--set solver.cfl=0.5`, `--set gravity=[0,0,0]`); list elements are\n"
+        "  addressed by index there (`--set fluid.bodies.0.sphere.radius=0.002`).\n"
+        "- Below, the elements of a list are written `list[]`: `fluid.bodies[].sphere.radius`\n"
+        "  is the radius of a sphere in the list `fluid.bodies`. An element of a list of\n"
+        "  shapes (bodies, emitters, colliders, regions) holds exactly one shape key.\n"
+        "- No default: a map's keys have their own; `contact_angle` and\n"
+        "  `contact_angle_vertices` left out leave that feature off.\n";
+    for (const schema::Key* top : schema::children("")) {
+        std::string about = top->help;
+        if (!about.empty()) about[0] = char(std::toupper((unsigned char)about[0]));
+        out += fmt::format("\n## `{}`\n\n{}.\n\n", top->path, about);
+        out += "| key | type | unit | default | range / choices | meaning |\n"
+               "|---|---|---|---|---|---|\n";
+        for (const schema::Key& k : schema::keys()) {
+            const bool inside = k.path == top->path || k.path.rfind(top->path + ".", 0) == 0 ||
+                                k.path.rfind(top->path + "[]", 0) == 0;
+            if (!inside || (&k == top && k.type == schema::Type::Map)) continue;
+            std::vector<std::string> allowed;
+            for (const std::string& a : allowedOf(k)) allowed.push_back(markdownCode(a));
+            out += fmt::format("| {} | {} | {} | {} | {} | {} |\n", markdownCode(k.path),
+                               shortTypeName(k.type), markdownCell(k.unit),
+                               k.required ? "required" : markdownCode(defaultOf(k)),
+                               fmt::join(allowed, ", "), markdownCell(k.help));
         }
-        out += fmt::format("{:<39} {:<8} {:<8} {:<14} {:<22} {}\n", k.path, shortNames[int(k.type)],
-                           k.unit.empty() ? "-" : k.unit, def, range, k.help);
     }
     return out;
 }
