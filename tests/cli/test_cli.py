@@ -9,7 +9,9 @@ file, and writes nothing (the --out folder does not exist afterwards). And the g
 the built-in scene to t = 0.05 s (one frame at 24 fps) exits 0 and writes frame.0000.vdb,
 frame.0001.vdb, stats.csv (DESIGN's columns) and run.json (totals.wall_seconds), and the
 frames open with pyopenvdb and vdb_print; `output.grids: diagnostic` adds the contact-angle
-stage's grids, which hold what they must on a 90° hemisphere.
+stage's grids, which hold what they must on a 90° hemisphere. `--help-scene --format
+markdown` reproduces docs/scene-reference.md byte for byte, and an unknown --format is
+rejected.
 
 Usage: CAPILLARY_RUN=build/drivers/capillary-run /usr/bin/python3 test_cli.py [Test.name]
 """
@@ -23,6 +25,7 @@ import unittest
 
 DRIVER = os.environ.get("CAPILLARY_RUN", "capillary-run")
 SCENES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenes")
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
 def run(*args, timeout=300):
@@ -86,6 +89,34 @@ class Help(unittest.TestCase):
         p = subprocess.run([DRIVER, "--help-scene"], capture_output=True, text=True, timeout=60)
         self.assertEqual(p.returncode, 0, p.stderr)
         self.assertIn("domain.dx", p.stdout)
+
+    def test_help_scene_unknown_format(self):
+        # CLI11's IsMember check: the message names the option, the value and the choices.
+        p = subprocess.run([DRIVER, "--help-scene", "--format", "html"], capture_output=True,
+                           text=True, timeout=60)
+        self.assertNotEqual(p.returncode, 0, p.stdout)
+        self.assertEqual(p.stdout, "", "a rejected --format printed a reference")
+        for n in ["--format", "html", "text", "markdown"]:
+            self.assertIn(n, p.stderr, f"stderr does not name {n!r}")
+
+    def test_scene_reference_is_current(self):
+        # docs/scene-reference.md is generated from the schema; a key added, renamed or
+        # re-documented in lib/capillary/core/scene_schema.cpp must be regenerated there.
+        p = subprocess.run([DRIVER, "--help-scene", "--format", "markdown"], capture_output=True,
+                           timeout=60)
+        self.assertEqual(p.returncode, 0, p.stderr.decode())
+        path = os.path.join(ROOT, "docs", "scene-reference.md")
+        with open(path, "rb") as f:
+            stored = f.read()
+        if stored != p.stdout:
+            old, new = stored.decode().splitlines(), p.stdout.decode().splitlines()
+            first = next((i for i, (a, b) in enumerate(zip(old, new)) if a != b),
+                         min(len(old), len(new)))
+            self.fail(f"{path} is not the schema's current reference (first difference at "
+                      f"line {first + 1}: {old[first] if first < len(old) else '<end>'!r} vs "
+                      f"{new[first] if first < len(new) else '<end>'!r}); regenerate it with\n"
+                      f"  build/drivers/capillary-run --help-scene --format markdown "
+                      f"> docs/scene-reference.md\nand commit it")
 
 
 class DefaultScene(unittest.TestCase):
