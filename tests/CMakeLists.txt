@@ -13,8 +13,9 @@ add_subdirectory(geometry)
 
 # physics: solver tests with analytic answers; mpi: tests run under mpiexec with their
 # rank count; cli: the drivers' command-line behaviour; regression: small cases compared
-# with stored metrics; openfoam: the interFoam cases and the comparison tooling.
-foreach(area physics mpi cli regression openfoam)
+# with stored metrics; openfoam: the interFoam cases and the comparison tooling; verify:
+# the verification harness (scripts/verify.py) and the docs it renders.
+foreach(area physics mpi cli regression openfoam verify)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -17,7 +17,7 @@ import pathlib
 import sys
 
 sys.path.insert(0, __file__.rsplit("/", 1)[0])
-from capfoam.cases import Case, case_names, default_work_root  # noqa: E402
+from capfoam.cases import Case, default_work_root, foam_case_names  # noqa: E402
 
 
 def load_side(case, work, side):
@@ -65,7 +65,7 @@ def main():
                     help="print the OpenFOAM reference tables (Markdown) instead of writing the report")
     args = ap.parse_args()
     if args.all:
-        runs = [(n, v) for n in case_names() for v in (Case(n).variants() or [None])]
+        runs = [(n, v) for n in foam_case_names() for v in (Case(n).variants() or [None])]
     elif args.case:
         vs = Case(args.case).variants() if args.all_variants else [args.variant]
         runs = [(args.case, v) for v in (vs or [None])]

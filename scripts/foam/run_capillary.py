@@ -15,7 +15,7 @@ import argparse
 import sys
 
 sys.path.insert(0, __file__.rsplit("/", 1)[0])
-from capfoam.cases import Case, case_names, default_work_root  # noqa: E402
+from capfoam.cases import Case, default_work_root, foam_case_names  # noqa: E402
 
 
 def main():
@@ -28,7 +28,7 @@ def main():
     ap.add_argument("--set", action="append", default=[], metavar="KEY.PATH=VALUE")
     args = ap.parse_args()
     if args.all:
-        runs = [(n, v) for n in case_names() for v in (Case(n).variants() or [None])]
+        runs = [(n, v) for n in foam_case_names() for v in (Case(n).variants() or [None])]
     elif args.case:
         runs = [(args.case, args.variant)]
     else:

@@ -16,7 +16,7 @@ import argparse
 import sys
 
 sys.path.insert(0, __file__.rsplit("/", 1)[0])
-from capfoam.cases import Case, case_names, default_work_root  # noqa: E402
+from capfoam.cases import Case, default_work_root, foam_case_names  # noqa: E402
 
 
 def main():
@@ -34,11 +34,11 @@ def main():
     ap.add_argument("--list", action="store_true", help="list cases and variants")
     args = ap.parse_args()
     if args.all:
-        runs = [(name, v) for name in case_names() for v in (Case(name).variants() or [None])]
+        runs = [(name, v) for name in foam_case_names() for v in (Case(name).variants() or [None])]
     elif args.case:
         runs = [(args.case, v) for v in (Case(args.case).variants() if args.all_variants else [args.variant])]
     if args.list or not (args.case or args.all):
-        for name in case_names():
+        for name in foam_case_names():
             print(name, " ".join(Case(name).variants()))
         return 0
     params = dict(kv.split("=", 1) for kv in args.set)

@@ -63,24 +63,4 @@ inline openvdb::Vec3d particleCentroid(const Particles& p) {
     return p.size() ? c / double(p.size()) : c;
 }
 
-// The opt-in studies' settings: a number from an environment variable, or `fallback`.
-inline double numberFromEnv(const char* name, double fallback) {
-    const char* e = std::getenv(name);
-    return e ? std::atof(e) : fallback;
-}
-
-// Numbers from a comma-separated environment variable, or `fallback`.
-inline std::vector<double> listFromEnv(const char* name, std::vector<double> fallback) {
-    const char* e = std::getenv(name);
-    if (!e) return fallback;
-    std::vector<double> v;
-    for (const char* p = e; *p;) {
-        char* end = nullptr;
-        v.push_back(std::strtod(p, &end));
-        if (end == p) break;
-        p = (*end == ',') ? end + 1 : end;
-    }
-    return v;
-}
-
 }  // namespace capillary::test

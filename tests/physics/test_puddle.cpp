@@ -236,13 +236,6 @@ colliders:
         r.windowVolume += s.volume / v0 - 1;
         ++samples;
     });
-    if (std::getenv("CAPILLARY_PUDDLE_PROFILE"))  // the last substep's surface, per column
-        for (int i = 0; i < g.cells()[0]; ++i) {
-            double h = 0;
-            for (int k = 0; k < g.cells()[2]; ++k) h += test::surfaceHeightInColumn(sim, i, k);
-            std::printf("  profile x %.4f mm  y %.4f mm\n", g.cellCenter(openvdb::Coord(i, 0, 0))[0] * 1e3,
-                        h / g.cells()[2] * 1e3);
-        }
     if (samples == 0) throw std::runtime_error("the puddle's window holds no substep");
     r.height /= samples;
     r.edge /= samples;
@@ -281,22 +274,6 @@ TEST(Puddle, FortyFiveDegreeRidgeHoldsItsAngleUnderItsWeight) {
     EXPECT_NEAR(r.angle, 45.0, 3.0);
     EXPECT_LT(r.particleLoss, 0.01);
     EXPECT_LT(r.volumeDrift, 0.05);
-}
-
-// A study (not in the suite): CAPILLARY_PUDDLE_STUDY=1 runs θ ∈ CAPILLARY_PUDDLE_ANGLES
-// (default 45) at l_c/dx ∈ CAPILLARY_PUDDLE_CELLS (default 10) to CAPILLARY_PUDDLE_END
-// (s, default 0.1; the mean over its last 40%) with viscosity CAPILLARY_PUDDLE_VISCOSITY
-// (Pa s, default 0.02); CAPILLARY_PUDDLE_ADVANCING=1 starts the box as tall as the flat
-// top, its edge short of the ridge's (by 0.92 mm at 45°), so that the line advances to rest;
-// CAPILLARY_PUDDLE_PROFILE=1 prints the surface's height per column at the end.
-TEST(Puddle, Study) {
-    if (!std::getenv("CAPILLARY_PUDDLE_STUDY")) GTEST_SKIP() << "set CAPILLARY_PUDDLE_STUDY=1";
-    const double end = test::numberFromEnv("CAPILLARY_PUDDLE_END", 0.1);
-    const double mu = test::numberFromEnv("CAPILLARY_PUDDLE_VISCOSITY", 0.02);
-    for (double cells : test::listFromEnv("CAPILLARY_PUDDLE_CELLS", {10}))
-        for (double theta : test::listFromEnv("CAPILLARY_PUDDLE_ANGLES", {45}))
-            relaxPuddle(theta, cells, end, 0.4 * end, mu,
-                        test::numberFromEnv("CAPILLARY_PUDDLE_ADVANCING", 0) != 0);
 }
 
 }  // namespace

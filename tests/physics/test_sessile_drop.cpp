@@ -194,22 +194,5 @@ TEST(SessileDrop, FortyFiveDegreesSettlesToItsCapWhenItsRockingIsDamped) {
     EXPECT_LT(h.volumeDrift, 0.15);
 }
 
-// The speed/accuracy table of docs/validation.md (not part of the suite: a minute or
-// more per run). CAPILLARY_SESSILE_TABLE=1 runs θ ∈ CAPILLARY_SESSILE_ANGLES (default
-// 30,45,60,90) at R0/dx ∈ CAPILLARY_SESSILE_CELLS (default 8,16) with viscosity
-// CAPILLARY_SESSILE_VISCOSITY (Pa·s, default 0.02: the rocking damped, relax() says why),
-// 30 ms each, the cap averaged over the last 10 ms.
-TEST(SessileDrop, ConvergenceTable) {
-    if (!std::getenv("CAPILLARY_SESSILE_TABLE")) GTEST_SKIP() << "set CAPILLARY_SESSILE_TABLE=1";
-    const double mu = test::numberFromEnv("CAPILLARY_SESSILE_VISCOSITY", 0.02);
-    for (double cells : test::listFromEnv("CAPILLARY_SESSILE_CELLS", {8, 16}))
-        for (double theta : test::listFromEnv("CAPILLARY_SESSILE_ANGLES", {30, 45, 60, 90})) {
-            const auto t0 = std::chrono::steady_clock::now();
-            relax(theta, cells, 0.03, 0.01, mu);
-            std::printf("  wall time %.0f s\n",
-                        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-        }
-}
-
 }  // namespace
 }  // namespace capillary

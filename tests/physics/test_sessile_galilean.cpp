@@ -48,34 +48,24 @@ struct GalileanRun {
     double wallSeconds = 0;
 };
 
-enum class Plate { Mesh, StaticBox };
-
-// The drop at x0 = −U·end/2 with velocity U on a mesh plate translating at U (Plate::Mesh)
-// or sliding over a static analytic box plate (Plate::StaticBox: the same flow for an
-// inviscid drop, without the moving solid); `half`: z ≥ 0 only, the wall z = 0 a
-// symmetry plane. Runs to `end`, averages over the last `window` seconds.
-GalileanRun runDrop(double U, double theta, double cellsPerRadius, double end, double window,
-                    Plate kind = Plate::Mesh, bool half = false) {
+// The drop at x0 = −U·end/2 with velocity U on a mesh plate translating at U. Runs to
+// `end`, averages over the last `window` seconds.
+GalileanRun runDrop(double U, double theta, double cellsPerRadius, double end, double window) {
     const auto t0 = std::chrono::steady_clock::now();
     const double dx = kR0 / cellsPerRadius;
     const double x0 = -0.5 * U * end;
     // The domain: x0 − margin to x0 + U·end + margin, rounded out to whole cells about 0.
     const double xHalf = std::ceil((std::abs(x0) + kMargin) / dx) * dx;
-    const double zMin = half ? 0.0 : -kMargin;
+    const double zMin = -kMargin;
     // The plate spans the domain for the whole run; its top face y = 0 lies on a cell
     // face (the domain starts at y = −3dx).
     const openvdb::Vec3d lo(-xHalf - 0.001 - std::abs(U) * end, -0.001, -kMargin - 0.001);
     const openvdb::Vec3d hi(xHalf + 0.001, 0.0, kMargin + 0.001);
-    std::string plate;
-    if (kind == Plate::Mesh)
-        plate = fmt::format(
-            "  - mesh:\n      file: {}\n      contact_angle: {}\n      keyframes:\n"
-            "        - {{time: 0}}\n        - {{time: {}, translation: [{}, 0, 0]}}\n",
-            test::writeBoxMeshFile(fmt::format("galilean-plate-{:.0f}.off", U * 1000), lo, hi), theta,
-            end, U * end);
-    else
-        plate = fmt::format("  - box: {{min: [{}, {}, {}], max: [{}, {}, {}], contact_angle: {}}}\n",
-                            lo[0], lo[1], lo[2], hi[0], hi[1], hi[2], theta);
+    const std::string plate = fmt::format(
+        "  - mesh:\n      file: {}\n      contact_angle: {}\n      keyframes:\n"
+        "        - {{time: 0}}\n        - {{time: {}, translation: [{}, 0, 0]}}\n",
+        test::writeBoxMeshFile(fmt::format("galilean-plate-{:.0f}.off", U * 1000), lo, hi), theta, end,
+        U * end);
     const std::string yaml = fmt::format(R"(
 domain: {{min: [{0}, {1}, {2}], max: [{3}, 0.0019, {4}], dx: {5}, walls: free_slip}}
 time: {{end: 1.0, fps: 1000}}
@@ -115,22 +105,20 @@ colliders:
     r.meanBase /= r.samples;
     r.meanCentroidLag /= r.samples;
     r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("%s sessile drop theta %.0f deg, R0/dx %.0f, %s, U = %.2f m/s, %.0f ms (%d substeps), "
+    std::printf("sessile drop theta %.0f deg, R0/dx %.0f, mesh plate moving with the drop, U = %.2f m/s, "
+                "%.0f ms (%d substeps), "
                 "window %.0f-%.0f ms: mean apparent angle %.2f deg, base %.3f mm; centroid - plate "
                 "frame: mean %+.4f mm, max %.4f mm (%.2f voxel); particles lost %.2f%%; %.0f s wall\n",
-                half ? "half" : "whole", theta, cellsPerRadius,
-                kind == Plate::Mesh ? "mesh plate moving with the drop" : "static box plate, drop sliding",
-                U, end * 1e3, r.substeps, (end - window) * 1e3, end * 1e3, r.meanAngle / kDeg,
+                theta, cellsPerRadius, U, end * 1e3, r.substeps, (end - window) * 1e3, end * 1e3, r.meanAngle / kDeg,
                 r.meanBase * 1e3, r.meanCentroidLag * 1e3, r.maxCentroidLag * 1e3, r.maxCentroidLag / dx,
                 100 * r.particleLoss, r.wallSeconds);
     return r;
 }
 
 TEST(SessileGalilean, TranslatingPlateKeepsTheAngle) {
-    // R0/dx = 6 (the static tests use 8): two whole drops at 8 cost 6.5 minutes on the
-    // loaded 2-core machine, at 6 3.5 (63 s when it was quieter). Measured at 6 (20 ms, window 10-20 ms): 61.43° at
-    // rest, 61.90° moving (+0.47°); at 8: 60.71° and 61.66° (+0.96°,
-    // CAPILLARY_GALILEAN_STUDY=1 CAPILLARY_GALILEAN_CELLS=8).
+    // R0/dx = 6 (the static tests use 8) keeps the two whole drops to minutes; the same
+    // comparison at 6 and 8 from capillary-run's frames is `scripts/verify.py --full
+    // sessile-galilean`.
     const double U = 0.2, theta = 60, cells = 6, end = 0.02, window = 0.01;
     const GalileanRun rest = runDrop(0, theta, cells, end, window);
     const GalileanRun moving = runDrop(U, theta, cells, end, window);
@@ -144,32 +132,11 @@ TEST(SessileGalilean, TranslatingPlateKeepsTheAngle) {
     // −0.32 mm), so the drop does not quite move with the plate — and the drop at rest
     // drifts too (−0.09 mm at 20 ms; +0.04 mm at 8): the bounds hold both so that a
     // regression fails. Not the moving collider: sliding at ±U over a static analytic
-    // box plate the drop lags as much (−0.28 / +0.15 mm at 20 ms; CAPILLARY_GALILEAN_SLIDE).
-    // docs/validation.md, "Galilean plate and the 10 m/s sweep".
+    // box plate the drop lags as much.
     EXPECT_LT(moving.maxCentroidLag, 0.4e-3);
     EXPECT_LT(rest.maxCentroidLag, 0.15e-3);
     EXPECT_LT(moving.particleLoss, 0.01);
     EXPECT_LT(rest.particleLoss, 0.01);
-}
-
-// Opt-in (minutes each run): CAPILLARY_GALILEAN_STUDY=1 repeats the comparison at
-// CAPILLARY_GALILEAN_CELLS voxels per radius (default 8) to CAPILLARY_GALILEAN_END
-// seconds (default 0.02, window its second half); CAPILLARY_GALILEAN_HALF=1 with the half
-// drop (symmetry plane z = 0); CAPILLARY_GALILEAN_SLIDE=1 runs only the drop sliding at U
-// (CAPILLARY_GALILEAN_U, default 0.2 m/s) over a static analytic box plate (the same
-// inviscid flow without a moving solid).
-TEST(SessileGalilean, Study) {
-    if (!std::getenv("CAPILLARY_GALILEAN_STUDY")) GTEST_SKIP() << "set CAPILLARY_GALILEAN_STUDY=1";
-    auto num = test::numberFromEnv;
-    const double end = num("CAPILLARY_GALILEAN_END", 0.02), cells = num("CAPILLARY_GALILEAN_CELLS", 8);
-    const bool half = std::getenv("CAPILLARY_GALILEAN_HALF") != nullptr;
-    if (std::getenv("CAPILLARY_GALILEAN_SLIDE")) {
-        runDrop(num("CAPILLARY_GALILEAN_U", 0.2), 60, cells, end, end / 2, Plate::StaticBox, half);
-        return;
-    }
-    const GalileanRun rest = runDrop(0, 60, cells, end, end / 2, Plate::Mesh, half);
-    const GalileanRun moving = runDrop(0.2, 60, cells, end, end / 2, Plate::Mesh, half);
-    std::printf("moving - static: %+.2f deg\n", (moving.meanAngle - rest.meanAngle) / kDeg);
 }
 
 }  // namespace

@@ -131,23 +131,5 @@ TEST(SlotMeniscus, ThirtyDegreesIsAnArcMeetingThePlatesAtTheContactAngle) {
     EXPECT_NEAR(m.pressureAngle, 30, 6);
 }
 
-// The ghosts' offset δ (fluid.contact_extrapolation.ghost_offset) is measured, not
-// derived (levelset/fluid_sdf.h): this study is how. Not part of the suite (~80 s a run).
-// CAPILLARY_SLOT_STUDY=1 runs θ ∈ CAPILLARY_SLOT_ANGLES (degrees, default 30,45,60) for
-// δ ∈ CAPILLARY_SLOT_OFFSETS (voxels, default 0.3,0.5) at CAPILLARY_SLOT_CELLS (10) across
-// the gap, viscosity CAPILLARY_SLOT_VISCOSITY (Pa s, 0.02; water's 1e-3 rocks the
-// meniscus, as the capillary-rise case's column), for CAPILLARY_SLOT_END (s, 0.03).
-TEST(SlotMeniscus, GhostOffsetStudy) {
-    if (!std::getenv("CAPILLARY_SLOT_STUDY")) GTEST_SKIP() << "set CAPILLARY_SLOT_STUDY=1";
-    const double cells = test::numberFromEnv("CAPILLARY_SLOT_CELLS", 10);
-    const double mu = test::numberFromEnv("CAPILLARY_SLOT_VISCOSITY", 0.02);
-    const double end = test::numberFromEnv("CAPILLARY_SLOT_END", 0.03);
-    for (double delta : test::listFromEnv("CAPILLARY_SLOT_OFFSETS", {0.3, 0.5}))
-        for (double theta : test::listFromEnv("CAPILLARY_SLOT_ANGLES", {30, 45, 60}))
-            settle(theta, cells, end,
-                   {fmt::format("fluid.contact_extrapolation.ghost_offset={}", delta),
-                    fmt::format("fluid.viscosity={}", mu)});
-}
-
 }  // namespace
 }  // namespace capillary

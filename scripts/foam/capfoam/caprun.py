@@ -1,8 +1,8 @@
 """Run capillary's side of a case: build/drivers/capillary-run on cases/<name>/scene.yaml.
 
-  status = run_capillary(case, work_root, binary, extra_sets=[])
+  status = run_capillary(case, work_root, binary, extra_sets=[], out=None)
 
-Output goes to WORK/<case>-<variant>/capillary/ (a clean folder): the solver's frames,
+Output goes to WORK/<case>-<variant>/capillary/, or to `out` (a clean folder either way): the solver's frames,
 stats.csv and run.json, and status.json — {"status": "ok" | "unavailable" | "failed",
 "reason": the solver's own error, "wall_seconds", "fps"} — which the comparison reads
 to show this side as missing, and why, when the solver cannot run the case yet (e.g. a
@@ -31,14 +31,14 @@ def _first_error_lines(text, n=6):
     return "\n".join(errors[:n])
 
 
-def run_capillary(case, work_root, binary=None, extra_sets=(), quiet=False):
+def run_capillary(case, work_root, binary=None, extra_sets=(), quiet=False, out=None, extra_args=(), scene=None):
     binary = pathlib.Path(binary or DEFAULT_BINARY)
-    out = case.work_dir(work_root) / "capillary"
+    out = pathlib.Path(out) if out else case.work_dir(work_root) / "capillary"
     check_outside_cases(out)
     if out.exists():
         shutil.rmtree(out)
     out.mkdir(parents=True)
-    scene = case.dir / "scene.yaml"
+    scene = pathlib.Path(scene) if scene else case.dir / "scene.yaml"
     status = {"case": case.name, "variant": case.variant, "scene": str(scene),
               "binary": str(binary), "fps": scene_fps(scene)}
     sets = [f"{k}={v}" for k, v in case.capillary_sets.items()] + list(extra_sets)
@@ -48,6 +48,7 @@ def run_capillary(case, work_root, binary=None, extra_sets=(), quiet=False):
         cmd = [str(binary), str(scene), "--out", str(out), "--quiet"]
         for s in sets:
             cmd += ["--set", s]
+        cmd += list(extra_args)
         status["command"] = cmd
         t0 = time.monotonic()
         proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)

@@ -38,7 +38,13 @@ def foam_env():
 
 
 def case_names():
+    """Every case with a case.json."""
     return sorted(p.parent.name for p in CASES.glob("*/case.json"))
+
+
+def foam_case_names():
+    """The cases that carry an interFoam setup (cases/<name>/openfoam/)."""
+    return [n for n in case_names() if (CASES / n / "openfoam").is_dir()]
 
 
 class Case:

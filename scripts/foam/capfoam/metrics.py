@@ -34,6 +34,17 @@ The interface becomes a profile r(h).
    reservoir_level)
        h_mean = sum_{cells in column, y > y0} f_i V_i / A      (A the column's cross-section);
    Jurin's law predicts h_mean exactly in 2-D.  Meniscus heights are above y0 too.
+7. Meniscus in a slot without gravity: the interface points of the half slot
+   0 <= x <= w/2 (x = 0 the symmetry plane) are fitted, in least squares over R with h0
+   eliminated, by the arc h(x) = h0 + R - sqrt(R^2 - x^2); Young and Laplace give
+   R = (w/2) / cos(theta), so the apparent angle is acos((w/2) / R).  The liquid's
+   pressure at rest is p = -sigma / R: the pressure's angle is acos(-p (w/2) / sigma),
+   p the mean over the cells within 0.3 w/2 of geometry's "pressure_probe" point.
+8. A puddle (a 2-D ridge pressed flat by gravity, ridge.py): the top is the mean height
+   of the interface points above the plate short of x_top = w/4 - dx/4 (w/2 = physics
+   "half_width", the ridge's initial half-width; x = 0 its symmetry plane); the half
+   cross-section is the level set's volume above the plate at the first frame over the
+   slot's depth. series.py reads the angle the edge holds from the time-mean top.
 6. Period of a signal s(t): the zero crossings of s - mean(s) (linear interpolation);
    period = 2 * mean spacing of consecutive crossings.  6b: the period of the best
    least-squares sinusoid (robust to noise and to an offset mean).
@@ -275,7 +286,52 @@ def period_fit(t, s, skip=0.0, n_omega=4000):
     return 2 * math.pi / best
 
 
+def arc_radius(x, h, x_max):
+    """Step 7's least-squares arc radius (a scan over R from x_max up)."""
+    x, h = np.asarray(x, dtype=float), np.asarray(h, dtype=float)
+    radii = x_max * 1.001 * 1.0005 ** np.arange(int(math.log(100 / 1.001) / math.log(1.0005)))
+    f = radii[:, None] - np.sqrt(radii[:, None] ** 2 - x[None, :] ** 2)
+    resid = h[None, :] - f
+    resid -= resid.mean(axis=1, keepdims=True)
+    return float(radii[np.argmin((resid ** 2).sum(axis=1))])
+
+
+def slot_metrics(snap, geom, side, physics):
+    """Step 7."""
+    g = {**geom, **geom.get(side, {})}
+    half, sigma = 0.5 * physics["gap"], physics["sigma"]
+    P = snap.points
+    P = P[(P[:, 0] >= 0) & (P[:, 0] <= half)] if P.size else P
+    out = dict(time=snap.time)
+    if P.shape[0] >= 3:
+        R = arc_radius(P[:, 0], P[:, 1], half)
+        out.update(arc_radius=R, apparent_angle=math.degrees(math.acos(min(1.0, half / R))))
+    if snap.pressure is not None:
+        probe = np.asarray(g["pressure_probe"], dtype=float)
+        near = (np.linalg.norm(snap.centres - probe, axis=1) < 0.3 * half) & (snap.fraction > 0.999)
+        if near.any():
+            p = float(snap.pressure[near].mean())
+            out.update(pressure=p, pressure_angle=math.degrees(math.acos(max(-1.0, min(1.0, -p * half / sigma)))))
+    return out
+
+
+def puddle_metrics(snap, geom, side, physics):
+    """Step 8."""
+    g = {**geom, **geom.get(side, {})}
+    dx = g["dx"]
+    reach = 0.5 * physics["half_width"] - 0.25 * dx
+    P = snap.points
+    top = P[(P[:, 0] >= 0) & (P[:, 0] < reach) & (P[:, 1] > 0)] if P.size else P
+    V, _ = volume_and_centroid(snap, 1.0, (np.zeros(3), np.array([0.0, 1.0, 0.0]), dx))
+    return dict(time=snap.time, top=float(top[:, 1].mean()) if top.size else math.nan,
+                half_area=V / physics["depth"])
+
+
 def snapshot_metrics(kind, snap, geom, side, physics=None):
+    if kind == "puddle":
+        return puddle_metrics(snap, geom, side, physics)
+    if kind == "slot":
+        return slot_metrics(snap, geom, side, physics)
     return rise_metrics(snap, geom, side, physics) if kind == "rise" else drop_metrics(snap, geom, side)
 
 
@@ -284,7 +340,11 @@ def shape_profile(kind, snap, geom, side, max_points=3000, physics=None):
     on an inclined plate the slice through the axis along the slope, downhill positive),
     (x, y - y0) of a meniscus."""
     g = {**geom, **geom.get(side, {})}
-    if kind == "rise":
+    if kind in ("slot", "puddle"):                   # a side view of the 2-D section
+        P = snap.points
+        P = P[(P[:, 0] >= 0) & (P[:, 1] >= 0)]
+        u, v = P[:, 0], P[:, 1]
+    elif kind == "rise":
         lo = np.asarray(g["column_min"], dtype=float)
         hi = np.asarray(g["column_max"], dtype=float)
         P = snap.points

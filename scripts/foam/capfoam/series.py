@@ -91,6 +91,25 @@ def summarise(case, series):
         late = (t >= t0) & (t <= t1)
         out["mean_last_quarter"] = {k: _time_mean(t[late], column(series, k)[late]) for k in keys}
         out["mean_last_quarter"].update(from_time=float(t0), to_time=float(t1))
+    if case.kind == "puddle":              # the time mean of the last 40%; the angle it implies
+        from . import ridge
+        ph, dx = case.physics, case.geometry["capillary"]["dx"]
+        lc = math.sqrt(ph["sigma"] / (ph["rho"] * ph["g"]))
+        late = t >= 0.6 * t[-1]
+        top = float(np.nanmean(column(series, "top")[late]))
+        area = series[0]["half_area"]
+        reach = 0.5 * ph["half_width"] - 0.25 * dx
+        cols = (np.arange(int(reach / dx) + 1) + 0.5) * dx
+        cols = cols[cols <= reach]
+        x, y, _ = ridge.ridge_of_area(ph["theta"], area, lc)
+        out["puddle"] = {"top": top, "ridge_top": ridge.mean_height_over(x, y, cols), "half_area": area,
+                         "flat_top": ridge.flat_top_height(ph["theta"], lc),
+                         "angle_under_load": ridge.angle_under_load(ph["theta"], area, cols, top, lc)}
+    if case.kind == "slot":                # the time mean over the second half
+        half = t >= 0.5 * t[-1]
+        out["mean_second_half"] = {k: float(np.nanmean(column(series, k)[half]))
+                                   for k in ("apparent_angle", "arc_radius", "pressure", "pressure_angle")
+                                   if k in series[-1]}
     if "max_speed" in series[-1]:
         s = column(series, "max_speed")
         out["max_speed_overall"] = float(np.nanmax(s[1:])) if s.size > 1 else float(s[0])

@@ -1,0 +1,289 @@
+"""Verification cases: a claim, its reference answer and tolerance, as data.
+
+A case's case.json (cases.py) carries a "verify" block:
+
+  "verify": {
+    "claim": "one sentence: what the solver gets right",
+    "reference": "the analytic or reference answer, as math",
+    "scene": "scene.yaml",                                  the case's scene (default)
+    "physics": {...}, "geometry": {...},                    merged over the case's (a scene
+                                                            of its own needs its own)
+    "resolution": {"label": "R0/dx", "length": 0.001},     dx = length / cells
+    "set": {"fluid.viscosity": 0.02},                       scene keys of every run
+    "modes": {"quick": {"cells": [8], "variants": ["theta60"], "set": {"time.end": 0.02}},
+              "full":  {"cells": [8, 16], "variants": ["theta30", "theta60"],
+                        "sweep": [{}, {"solver.capillary_cfl": 0.5}]}},
+    "checks": [{"label": "contact angle", "metric": "summary.mean_last_quarter.theta_cap",
+                "reference": "analytic.theta_cap", "abs_tol": 3, "unit": "deg"},
+               {"label": "particles lost", "metric": "stats.particles_lost", "max": 0.01,
+                "unit": "%"}]
+  }
+
+A variant of the case (case.json "variants") may carry "verify": {"checks": {label:
+{...}}} to change a check's tolerance for that variant ("skip": true leaves it out); a
+check's "by_cells": {"8": {"rel_tol": 0.1}} changes it at one resolution (a coarse grid's
+looser bound, stated beside the claim's), and "report_only": true there shows the number in
+the convergence table without deciding the run's pass (a resolution coarser than the
+claim is made for). A case without a mode's entry
+is not run in that mode. A run is one (variant, cells, sweep point). Its scene is cases/<name>/scene.yaml with,
+in order, the variant's "capillary" keys, the block's "set", the mode's "set", the sweep
+point's keys and domain.dx = length / cells; its frames go to a clean work folder. It
+is measured by one code for every case: metrics.py on the frames (series.py's summary,
+`summary.*`), run_stats.py on stats.csv and run.json (`stats.*`) and the few derived
+numbers below (`derived.*`). A check's reference is a number, "analytic.<key>"
+(analytic.expected of the case's physics), "physics.<key>", or "variant:<name>": the same
+metric measured by that variant's run at the same resolution, mode and sweep point (a
+comparison of two runs, e.g. a moving plate against one at rest); it passes when
+
+  |measured − reference| ≤ abs_tol,  |measured − reference| ≤ rel_tol·|reference|,
+  measured ≤ max,  measured ≥ min      (whichever the check states; all of them).
+
+Derived numbers: max_centroid_lag and mean_centroid_lag, over the second half, of a drop
+carried by a plate translating at physics "plate_speed" from "plate_start" (x_c − x0 −
+U t); u_star = |u|max,final √(ρ·2R0/σ) (a static drop's spurious-current
+capillary number), laplace_relative_error (mean of the second half against 2σ/R0).
+"""
+import datetime
+import json
+import math
+import os
+import pathlib
+import platform
+import subprocess
+
+import numpy as np
+
+from . import analytic, run_stats, series
+from .caprun import run_capillary
+from .cases import ROOT, Case, _merge, case_names
+
+RESULTS = ROOT / "results"
+UNITS = {"deg": (1.0, "°"), "mm": (1e3, "mm"), "um": (1e6, "µm"), "Pa": (1.0, "Pa"),
+         "ms": (1e3, "ms"), "%": (100.0, "%"), "": (1.0, ""), "1/s": (1.0, "1/s"), "J": (1.0, "J")}
+
+
+def verify_case_names():
+    return [n for n in case_names() if "verify" in Case(n).spec]
+
+
+class Run:
+    """One planned run of a case."""
+
+    def __init__(self, name, variant, cells, sweep, mode):
+        self.case = Case(name, variant)
+        self.spec = self.case.spec["verify"]
+        self.variant, self.cells, self.sweep, self.mode = variant, cells, dict(sweep), mode
+        res = self.spec["resolution"]
+        self.dx = res["length"] / cells
+        self.case.physics.update(self.spec.get("physics", {}))
+        self.case.geometry = _merge(self.case.geometry, self.spec.get("geometry", {}))
+        self.scene = self.case.dir / self.spec.get("scene", "scene.yaml")
+        over = (self.case.spec.get("variants", {}).get(variant, {}).get("verify", {})).get("checks", {})
+        self.checks = []
+        for c in self.spec["checks"]:
+            c = {**c, **over.get(c["label"], {})}
+            c.update(c.pop("by_cells", {}).get(f"{cells:g}", {}))
+            if not c.get("skip"):
+                self.checks.append(c)
+        self.sets = {**self.case.capillary_sets, **self.spec.get("set", {}),
+                     **self.spec["modes"][mode].get("set", {}), **self.sweep, "domain.dx": self.dx}
+
+    @property
+    def key(self):
+        parts = [self.variant or "default", f"c{self.cells:g}", self.mode]
+        parts += [f"{k}={v}" for k, v in sorted(self.sweep.items())]
+        return "/".join(parts)
+
+    @property
+    def folder(self):
+        return self.key.replace("/", "_").replace("=", "-")
+
+
+def plan(name, mode, cells=None, variants=None):
+    spec = Case(name).spec["verify"]
+    if mode not in spec["modes"]:
+        return []
+    m = spec["modes"][mode]
+    vs = variants or m.get("variants") or [Case(name).variant]
+    return [Run(name, v, c, sw, mode) for v in vs for c in (cells or m["cells"]) for sw in m.get("sweep", [{}])]
+
+
+def _get(doc, path):
+    for part in path.split("."):
+        if not isinstance(doc, dict) or part not in doc:
+            return None
+        doc = doc[part]
+    return doc
+
+
+def reference_value(case, ref, metric=None, peers=None):
+    if isinstance(ref, (int, float)):
+        return float(ref)
+    if ref.startswith("variant:"):                # the same metric of another variant's run
+        other = ref.split(":", 1)[1]
+        value = _get((peers or {}).get(other), metric)
+        if value is None:
+            raise KeyError(f"case {case.name}: check on {metric} needs the variant '{other}' run "
+                           f"at the same resolution first (scripts/verify.py runs it when listed before)")
+        return float(value)
+    source, _, key = ref.partition(".")
+    table = {"analytic": analytic.expected(case), "physics": case.physics}.get(source)
+    if table is None or key not in table:
+        raise KeyError(f"case {case.name}: reference '{ref}' is not known (analytic: "
+                       f"{', '.join(analytic.expected(case))}; physics: {', '.join(case.physics)})")
+    return float(table[key])
+
+
+def evaluate(check, case, measured, peers=None):
+    value = _get(measured, check["metric"])
+    out = {k: check[k] for k in ("label", "metric", "unit", "reference_of") if k in check}
+    out["measured"] = None if value is None or not math.isfinite(float(value)) else float(value)
+    ref = None
+    if "reference" in check:
+        try:
+            ref = reference_value(case, check["reference"], check.get("reference_metric", check["metric"]), peers)
+        except KeyError as e:
+            out.update(reference=None, note=str(e).strip("'\""), **{"pass": False})
+            return out
+    out["reference"] = ref
+    ok = out["measured"] is not None
+    if ok and ref is not None:
+        err = out["measured"] - ref
+        out["error"] = err
+        out["relative_error"] = err / ref if ref else None
+        if "abs_tol" in check:
+            out["abs_tol"] = check["abs_tol"]
+            ok &= abs(err) <= check["abs_tol"]
+        if "rel_tol" in check:
+            out["rel_tol"] = check["rel_tol"]
+            ok &= abs(err) <= check["rel_tol"] * abs(ref)
+    for bound in ("max", "min"):
+        if bound in check:
+            out[bound] = check[bound]
+            if ok:
+                ok &= out["measured"] <= check[bound] if bound == "max" else out["measured"] >= check[bound]
+    out["pass"] = bool(ok)
+    if check.get("report_only"):
+        out["report_only"] = True
+    return out
+
+
+def derived(case, rows, summary, stats):
+    ph, out = case.physics, {}
+    if "plate_speed" in ph and rows:             # a drop carried by a translating plate
+        t = np.array([r["time"] for r in rows])
+        lag = np.array([r["centroid"][0] for r in rows]) - (ph["plate_start"] + ph["plate_speed"] * t)
+        late = t >= 0.5 * t[-1]
+        out["max_centroid_lag"] = float(np.max(np.abs(lag[late])))
+        out["mean_centroid_lag"] = float(np.mean(lag[late]))
+    if case.kind == "sphere" and "R0" in ph:
+        out["u_star"] = stats["max_speed_final"] * math.sqrt(ph["rho"] * 2 * ph["R0"] / ph["sigma"])
+        lp = summary.get("laplace_pressure_mean_2nd_half")
+        if lp is not None:
+            exact = analytic.laplace_pressure(ph["sigma"], ph["R0"])
+            out["laplace_relative_error"] = lp / exact - 1
+    return out
+
+
+def machine():
+    cpu = ""
+    try:
+        cpu = next((ln.split(":", 1)[1].strip() for ln in open("/proc/cpuinfo") if ln.startswith("model name")), "")
+    except OSError:
+        pass
+    return {"host": platform.node(), "cpu": cpu, "cores": os.cpu_count(), "system": platform.platform()}
+
+
+def commit():
+    try:
+        rev = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "HEAD"], capture_output=True, text=True).stdout.strip()
+        dirty = subprocess.run(["git", "-C", str(ROOT), "status", "--porcelain", "--untracked-files=no"],
+                               capture_output=True, text=True).stdout.strip()
+        return rev + ("+dirty" if dirty else "")
+    except OSError:
+        return "unknown"
+
+
+def execute(run, work_root, binary=None, keep=False, peers=None):
+    """Runs and measures one Run; returns its result record. peers: {variant: measured}
+    of the runs at the same resolution, mode and sweep point, for "variant:" references."""
+    out = pathlib.Path(work_root) / run.case.name / run.folder
+    sets = [f"{k}={v}" for k, v in run.sets.items()]
+    status = run_capillary(run.case, work_root, binary, extra_sets=sets, quiet=True, out=out, scene=run.scene)
+    rec = {"key": run.key, "mode": run.mode, "variant": run.variant, "cells": run.cells,
+           "resolution": run.spec["resolution"]["label"], "dx": run.dx, "sweep": run.sweep,
+           "set": run.sets, "command": status.get("command"), "status": status["status"],
+           "commit": commit(), "machine": machine(),
+           "finished": datetime.datetime.now().isoformat(timespec="seconds")}
+    if status["status"] != "ok":
+        rec.update(error=status.get("reason"), passed=False, checks=[])
+        return rec
+    run.case.geometry.setdefault("capillary", {})["dx"] = run.dx
+    stats = run_stats.stats_metrics(out)
+    fps = _fps(out)
+    summary, rows = {}, []
+    if run.case.kind in ("drop", "rise", "sphere", "slot", "puddle"):
+        rows = series.capillary_series(run.case, out, fps)
+        summary = series.summarise(run.case, rows)
+        summary.pop("final", None)
+    measured = {"summary": summary, "stats": stats, "derived": derived(run.case, rows, summary, stats)}
+    checks = [evaluate(c, run.case, measured, peers) for c in run.checks]
+    rec.update(measured=measured, checks=checks, passed=all(c["pass"] or c.get("report_only") for c in checks) and stats["finite"],
+               wall_seconds=stats.get("wall_seconds"), substeps=stats["substeps"],
+               particles=stats["particles_final"], threads=stats.get("threads"))
+    if not keep:
+        for frame in out.glob("frame.*.vdb"):
+            frame.unlink()
+    return rec
+
+
+def _fps(out):
+    import yaml
+    doc = json.loads((pathlib.Path(out) / "run.json").read_text())
+    scene = yaml.safe_load(doc["scene"]) if isinstance(doc.get("scene"), str) else doc.get("scene") or {}
+    return float((scene.get("time") or {}).get("fps", 24))
+
+
+def peers_of(run, results_dir=RESULTS):
+    """{variant: measured} of the stored runs at run's resolution, mode and sweep point."""
+    return {r["variant"]: r.get("measured") for r in load_results(run.case.name, results_dir)["runs"]
+            if r["cells"] == run.cells and r["mode"] == run.mode and r.get("sweep", {}) == run.sweep}
+
+
+def results_path(name, results_dir=RESULTS):
+    return pathlib.Path(results_dir) / f"{name}.json"
+
+
+def load_results(name, results_dir=RESULTS):
+    path = results_path(name, results_dir)
+    return json.loads(path.read_text()) if path.is_file() else {"case": name, "runs": []}
+
+
+def store(name, records, results_dir=RESULTS):
+    """Merges records into results/<name>.json, replacing runs with the same key."""
+    doc = load_results(name, results_dir)
+    case = Case(name)
+    spec = case.spec["verify"]
+    doc.update(case=name, claim=spec["claim"], reference=spec["reference"], about=case.spec.get("about", ""))
+    keep = {r["key"]: r for r in doc.get("runs", [])}
+    for r in records:
+        keep[r["key"]] = r
+    doc["runs"] = sorted(keep.values(), key=lambda r: (r["mode"], r["variant"] or "", r["cells"], r["key"]))
+    path = results_path(name, results_dir)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(".json.tmp")
+    tmp.write_text(dumps(doc) + "\n")
+    tmp.replace(path)
+    return path
+
+
+def dumps(obj, indent=0, width=100):
+    """JSON with small lists and objects on one line, so that a run reads as a record."""
+    pad = "  " * indent
+    one = json.dumps(obj, ensure_ascii=False, default=float)
+    if len(one) + len(pad) <= width or not isinstance(obj, (dict, list)) or not obj:
+        return one
+    if isinstance(obj, list):
+        return "[\n" + ",\n".join(pad + "  " + dumps(v, indent + 1, width) for v in obj) + "\n" + pad + "]"
+    return "{\n" + ",\n".join(f"{pad}  {json.dumps(k, ensure_ascii=False)}: {dumps(v, indent + 1, width)}"
+                              for k, v in obj.items()) + "\n" + pad + "}"

@@ -1,0 +1,172 @@
+"""docs/validation.md, README.md's summary block and the speed/accuracy figure, rendered
+from results/<case>.json (verification.py) and nothing else.
+
+  texts = render(results_dir)            {path: text} for docs/validation.md and README.md
+  figure(results_dir, png)               error against wall time, log-log
+
+Every number in these texts comes from a JSON file; the prose comes from the cases'
+"verify" blocks (claim, reference). A run's commit and machine stay in its JSON.
+"""
+import math
+import pathlib
+
+from .cases import ROOT
+from .verification import UNITS, load_results, verify_case_names
+
+DOC = ROOT / "docs" / "validation.md"
+README = ROOT / "README.md"
+FIGURE = ROOT / "docs" / "figures" / "speed-accuracy.png"
+BEGIN, END = "<!-- verify:summary:begin -->", "<!-- verify:summary:end -->"
+
+
+def _fmt(v, unit="", digits=4):
+    if v is None or (isinstance(v, float) and not math.isfinite(v)):
+        return "—"
+    scale, _ = UNITS.get(unit, (1.0, unit))
+    x = v * scale
+    if x == 0:
+        return "0"
+    return f"{x:.{digits}g}"
+
+
+def _tolerance(c):
+    unit = c.get("unit", "")
+    sym = UNITS.get(unit, (1.0, unit))[1]
+    parts = []
+    if "abs_tol" in c:
+        parts.append(f"±{_fmt(c['abs_tol'], unit)} {sym}".strip())
+    if "rel_tol" in c:
+        parts.append(f"±{100 * c['rel_tol']:g}%")
+    if "max" in c:
+        parts.append(f"≤ {_fmt(c['max'], unit)} {sym}".strip())
+    if "min" in c:
+        parts.append(f"≥ {_fmt(c['min'], unit)} {sym}".strip())
+    return ", ".join(parts)
+
+
+def _error(c):
+    if c.get("error") is None:
+        return "—"
+    if c.get("relative_error") is not None and "rel_tol" in c:
+        return f"{100 * c['relative_error']:+.2f}%"
+    unit = c.get("unit", "")
+    return f"{'+' if c['error'] >= 0 else ''}{_fmt(c['error'], unit, 3)} {UNITS.get(unit, (1, unit))[1]}".strip()
+
+
+def _sweep(r):
+    return ", ".join(f"{k} = {v}" for k, v in sorted(r.get("sweep", {}).items())) or "—"
+
+
+def _docs():
+    return [(n, load_results(n)) for n in verify_case_names()]
+
+
+def headline(run):
+    """(relative error, wall seconds) of a run's first check that has a reference."""
+    for c in run.get("checks", []):
+        if c.get("reference") and c.get("measured") is not None:
+            return abs(c["measured"] - c["reference"]) / abs(c["reference"]), run.get("wall_seconds")
+    return None, run.get("wall_seconds")
+
+
+def validation_md(docs):
+    lines = ["# Validation", "",
+             "Rendered by `scripts/verify.py --render` from `results/<case>.json`; do not edit by hand.",
+             "Each section is a case folder in `cases/` whose `case.json` holds the claim, the reference",
+             "answer and the tolerances (its `verify` block). `scripts/verify.py --full CASE` re-runs a",
+             "case and rewrites its JSON and this page; each JSON records the command, commit, machine,",
+             "threads and wall time of every run. Runs are on the machine the JSON names; wall times",
+             "are comparable within one JSON, not across machines.", "",
+             "## Summary", "",
+             "| case | claim | runs passed | wall time (s) |", "|---|---|---:|---:|"]
+    for name, doc in docs:
+        runs = doc.get("runs", [])
+        passed = sum(1 for r in runs if r.get("passed"))
+        wall = sum(r.get("wall_seconds") or 0 for r in runs)
+        claim = doc.get("claim") or ""
+        lines.append(f"| [{name}](#{name}) | {claim} | {passed} / {len(runs)} | {wall:.0f} |")
+    lines += ["", "## Speed and accuracy", "",
+              "Each run's first check with a reference: its relative error against the run's wall",
+              "time, for every case and resolution (the trade a user makes by choosing `domain.dx`).", "",
+              f"![error against wall time](figures/{FIGURE.name})", "",
+              "| case | variant | resolution | check | error | wall (s) | substeps | particles |",
+              "|---|---|---|---|---:|---:|---:|---:|"]
+    for name, doc in docs:
+        for r in doc.get("runs", []):
+            c = next((c for c in r.get("checks", []) if c.get("reference")), None)
+            lines.append(f"| {name} | {r.get('variant') or '—'} | {r['resolution']} = {r['cells']:g} | "
+                         f"{c['label'] if c else '—'} | {_error(c) if c else '—'} | "
+                         f"{_fmt(r.get('wall_seconds'), '', 4)} | {r.get('substeps', '—')} | {r.get('particles', '—')} |")
+    for name, doc in docs:
+        lines += ["", f"## {name}", "", doc.get("claim", ""), "", f"Reference: {doc.get('reference', '')}", "",
+                  f"Case: [`cases/{name}/`](../cases/{name}/README.md). "
+                  f"Re-run: `scripts/verify.py --full {name}`.", ""]
+        runs = doc.get("runs", [])
+        if not runs:
+            lines += ["Not run yet: `results/" + name + ".json` holds no runs.", ""]
+            continue
+        lines += ["| variant | resolution | sweep | check | measured | reference | error | tolerance | pass |",
+                  "|---|---|---|---|---:|---:|---:|---|:-:|"]
+        for r in runs:
+            head = f"| {r.get('variant') or '—'} | {r['resolution']} = {r['cells']:g} | {_sweep(r)} "
+            if r.get("status") != "ok":
+                lines.append(head + f"| run failed | — | — | — | — | ✗ |")
+                continue
+            for c in r.get("checks", []):
+                unit = c.get("unit", "")
+                sym = UNITS.get(unit, (1, unit))[1]
+                lines.append(head + f"| {c.get('label', c['metric'])} ({sym}) | {_fmt(c.get('measured'), unit)} | "
+                             f"{_fmt(c.get('reference'), unit)} | {_error(c)} | {_tolerance(c)} | "
+                             f"{'report' if c.get('report_only') else '✓' if c['pass'] else '✗'} |")
+        lines += ["", "| variant | resolution | sweep | wall (s) | substeps | particles | threads |",
+                  "|---|---|---|---:|---:|---:|---:|"]
+        for r in runs:
+            lines.append(f"| {r.get('variant') or '—'} | {r['resolution']} = {r['cells']:g} | {_sweep(r)} | "
+                         f"{_fmt(r.get('wall_seconds'), '', 4)} | {r.get('substeps', '—')} | "
+                         f"{r.get('particles', '—')} | {r.get('threads', '—')} |")
+    return "\n".join(lines) + "\n"
+
+
+def readme_block(docs):
+    lines = [BEGIN, "",
+             "| case | claim | runs passed |", "|---|---|---:|"]
+    for name, doc in docs:
+        runs = doc.get("runs", [])
+        lines.append(f"| [{name}](docs/validation.md#{name}) | {doc.get('claim', '')} | "
+                     f"{sum(1 for r in runs if r.get('passed'))} / {len(runs)} |")
+    lines += ["", END]
+    return "\n".join(lines)
+
+
+def render():
+    """{path: text} of every rendered file."""
+    docs = _docs()
+    out = {DOC: validation_md(docs)}
+    if README.is_file():
+        text = README.read_text()
+        if BEGIN in text and END in text:
+            head, rest = text.split(BEGIN, 1)
+            _, tail = rest.split(END, 1)
+            out[README] = head + readme_block(docs) + tail
+    return out
+
+
+def figure(png=FIGURE):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for name, doc in _docs():
+        pts = sorted((w, e) for e, w in (headline(r) for r in doc.get("runs", [])) if e and w)
+        if pts:
+            ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=name)
+    ax.set_xlabel("wall time of the run (s)")
+    ax.set_ylabel("relative error of the first check")
+    ax.grid(True, which="both", alpha=0.3)
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    pathlib.Path(png).parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(png, dpi=110, metadata={"Software": None})
+    plt.close(fig)
+    return png

@@ -1,0 +1,96 @@
+#!/usr/bin/python3
+"""The verification harness's own arithmetic (scripts/foam/capfoam: verification,
+metrics step 7, ridge), against answers written down here.
+
+  /usr/bin/python3 tests/verify/test_verification.py -v
+"""
+import math
+import pathlib
+import sys
+import unittest
+
+import numpy as np
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "scripts" / "foam"))
+from capfoam import metrics, ridge, verification  # noqa: E402
+from capfoam.cases import Case  # noqa: E402
+
+
+class Checks(unittest.TestCase):
+    def setUp(self):
+        self.case = Case("sessile-drop", "theta60")
+
+    def test_relative_tolerance_passes_inside_and_fails_outside(self):
+        base = verification.reference_value(self.case, "analytic.base_cap")
+        # the cap of the hemisphere's volume at 60 deg: (2 R0^3 / ((2 + c)(1 - c)^2))^(1/3) sin 60
+        c = 0.5
+        self.assertAlmostEqual(base, 1e-3 * (2 / ((2 + c) * (1 - c) ** 2)) ** (1 / 3) * math.sin(math.pi / 3), 12)
+        check = {"label": "base", "metric": "summary.base", "reference": "analytic.base_cap", "rel_tol": 0.05}
+        self.assertTrue(verification.evaluate(check, self.case, {"summary": {"base": 1.04 * base}})["pass"])
+        self.assertFalse(verification.evaluate(check, self.case, {"summary": {"base": 1.06 * base}})["pass"])
+
+    def test_absolute_tolerance_and_bounds(self):
+        angle = {"label": "a", "metric": "m", "reference": "physics.theta", "abs_tol": 3}
+        self.assertTrue(verification.evaluate(angle, self.case, {"m": 62.9})["pass"])
+        self.assertFalse(verification.evaluate(angle, self.case, {"m": 63.1})["pass"])
+        bound = {"label": "lost", "metric": "m", "max": 0.0}
+        self.assertTrue(verification.evaluate(bound, self.case, {"m": 0.0})["pass"])
+        self.assertFalse(verification.evaluate(bound, self.case, {"m": 1e-6})["pass"])
+
+    def test_a_missing_or_nan_measurement_fails(self):
+        check = {"label": "a", "metric": "summary.x", "reference": 1.0, "abs_tol": 10}
+        self.assertFalse(verification.evaluate(check, self.case, {"summary": {}})["pass"])
+        self.assertFalse(verification.evaluate(check, self.case, {"summary": {"x": math.nan}})["pass"])
+
+    def test_a_reference_to_another_variant_reads_its_run_or_fails_clearly(self):
+        check = {"label": "vs rest", "metric": "m", "reference": "variant:rest", "abs_tol": 2}
+        self.assertTrue(verification.evaluate(check, self.case, {"m": 61.0}, {"rest": {"m": 59.5}})["pass"])
+        out = verification.evaluate(check, self.case, {"m": 61.0}, {})
+        self.assertFalse(out["pass"])
+        self.assertIn("rest", out["note"])
+
+    def test_every_case_plans_its_runs_and_names_known_references(self):
+        for name in verification.verify_case_names():
+            for mode in ("quick", "full"):
+                for run in verification.plan(name, mode):
+                    self.assertAlmostEqual(run.sets["domain.dx"], run.spec["resolution"]["length"] / run.cells)
+                    for c in run.checks:
+                        ref = c.get("reference")
+                        if isinstance(ref, str) and not ref.startswith("variant:"):
+                            verification.reference_value(run.case, ref)   # raises if unknown
+
+
+class SlotArc(unittest.TestCase):
+    def test_an_exact_arc_gives_its_radius(self):
+        half, R = 5e-4, 5e-4 / math.cos(math.radians(45))
+        x = np.linspace(0, half, 40)
+        h = 1e-3 + R - np.sqrt(R * R - x * x)
+        self.assertAlmostEqual(metrics.arc_radius(x, h, half) / R, 1.0, delta=1e-3)
+
+
+class Ridge(unittest.TestCase):
+    lc = 1e-3
+
+    def test_a_wide_ridge_stands_at_twice_the_capillary_length_times_sin_half_theta(self):
+        for theta in (30.0, 45.0, 90.0):
+            H = ridge.flat_top_height(theta, self.lc)
+            area = 10 * self.lc * H
+            x, y, a = ridge.ridge_of_area(theta, area, self.lc)
+            self.assertAlmostEqual(y[0] / H, 1.0, delta=1e-4)
+            self.assertAlmostEqual(a / area, 1.0, delta=1e-6)
+            # half-width (area + l_c^2 sin theta) / H: the edge's deficit below the flat top
+            self.assertAlmostEqual(x[-1], (area + self.lc ** 2 * math.sin(math.radians(theta))) / H, delta=1e-3 * self.lc)
+
+    def test_the_angle_under_load_reads_back_a_ridges_own_height(self):
+        cols = (np.arange(25) + 0.5) * 1e-4
+        x, y, _ = ridge.ridge_of_area(41.0, 3e-6, self.lc)
+        h = ridge.mean_height_over(x, y, cols)
+        self.assertAlmostEqual(ridge.angle_under_load(45.0, 3e-6, cols, h, self.lc), 41.0, delta=0.01)
+
+    def test_a_narrow_ridge_is_an_arc_standing_lower(self):
+        _, y, _ = ridge.ridge_of_area(45.0, 0.05 * self.lc ** 2, self.lc)
+        self.assertLess(y[0], 0.6 * ridge.flat_top_height(45.0, self.lc))
+
+
+if __name__ == "__main__":
+    unittest.main()
