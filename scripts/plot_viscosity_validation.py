@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Plots of the viscosity validation (docs/validation.md, "Viscosity").
+"""Plots of the viscosity validation (docs/method-notes.md, "Viscosity").
 
 Runs the physics tests that measure plane Poiseuille flow and the viscous drop's decay,
 reads the numbers they print, and draws docs/figures/viscosity_validation.png: the

@@ -9,36 +9,29 @@
 // through the transfers' numerical dissipation, rather than grows).
 // Static drop, R = 2 mm, R/dx = 8, 2000 substeps at the default capillary dt: bounded.
 //
-// Issue 7's targets and where this solver is (docs/surface-tension.md):
+// Issue 7's targets and what holds (docs/method-notes.md, "Seeding inset and the two
+// volume readings" and "Spurious currents of a mirror-seeded drop"):
 //   cube volume within 2%         met for the liquid (Simulation::liquidVolume, the
-//                                 region the particles fill), asserted 2%: the whole
-//                                 cube at most 1.26% off (1.32% and 1.38% on the
-//                                 lattices dx × 0.97 and × 1.03; 2026-12-24). The cube
+//                                 region the particles fill), asserted 2%. The cube
 //                                 is whole, not an octant: the octant is the whole cube
 //                                 seeded mirror-symmetrically (test_symmetry_planes.cpp),
-//                                 and its one eighth of the particles reads 1.41%,
-//                                 2.15% and 2.70% on the same three lattices — the
-//                                 liquid reading's noise, which the whole cube's eight
+//                                 and its one eighth of the particles reads the liquid
+//                                 with more noise, which the whole cube's eight
 //                                 independently seeded octants average down. The level
 //                                 set lies the seeding inset (0.75 voxel) beyond the
 //                                 liquid, so its volume adds area × inset and falls as
-//                                 the cube's area does (6 → 4.84 V^⅔: −5.5% predicted,
-//                                 −5.5% measured; held under 7%).
-//   static drop kinetic energy    met since the paraboloid-fit curvature (2026-12-17):
-//   never above its early peak    octant, 2000 substeps (0.37 s at c = 1), 2026-12-24:
-//                                 after substep 200 the energy peaks at 6.35e-11 J
-//                                 against 7.77e-11 J before, volume within 0.92%, U* at
-//                                 the end 0.159. (Before the domain walls became exact
-//                                 symmetry planes that day, their drag on the half voxel
-//                                 beside them read 1.0e-12 J and U* 0.0024: it damped the
-//                                 spurious currents; a whole drop, randomly seeded,
-//                                 reads 4.7e-11 J after substep 200, 5.9e-12 J per
-//                                 octant, U* 0.039; seeded with the octant's particles
-//                                 and their images, 6.3e-11 J per octant and U* 0.168,
-//                                 as the octant: the symmetric seed's, with the density
-//                                 correction, docs/validation.md.) With central differences the late
-//                                 peak was 4× the early one and the volume wandered
-//                                 3.9%. Asserted: the late peak below the early one,
+//                                 the cube's area does (6 → 4.84 V^⅔: −5.5%; held
+//                                 under 7%). Measured: scripts/verify.py --full
+//                                 cube-relaxation.
+//   static drop kinetic energy    met with the paraboloid-fit curvature: octant, 2000
+//   never above its early peak    substeps (0.37 s at c = 1). The octant keeps more
+//                                 spurious current than a whole drop seeded at random;
+//                                 a whole drop seeded with the octant's particles and
+//                                 their images reads as the octant, so the current is
+//                                 the symmetric seed's, with the density correction,
+//                                 not the walls'. With central differences the late
+//                                 peak is several times the early one and the volume
+//                                 wanders. Asserted: the late peak below the early one,
 //                                 volume within 2%.
 #include "drop_util.h"
 

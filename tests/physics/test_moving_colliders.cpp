@@ -4,11 +4,11 @@
 // 1. Galilean invariance: a puddle in a tray (five box meshes moved by the same rigid
 //    keyframes) translating at U = 0.5 m/s, the water starting with the tray's
 //    velocity, is a pool at rest in the tray's frame. After 0.5 s every particle's
-//    speed relative to the tray would stay below 1% of U (the issue's bound). Measured
-//    it does not (rms 1.7%, max 18% of U at cfl 0.5: the cell in the floor–wall edge
-//    amplifies its own error through the extrapolated ghosts inside the solids,
-//    docs/validation.md); the test asserts the mean velocity within 0.5% of U and the
-//    measured rms and max with a margin (see the test).
+//    speed relative to the tray stays below 1% of U (the issue's bound), the rms below
+//    0.5% and the mean velocity within 0.5% of U. It holds through the free-slip ghost
+//    inside the solids: a linear continuation there lets the cell in the floor–wall edge
+//    amplify its own error transfer by transfer (docs/method-notes.md, "Solid faces: the
+//    free-slip ghost").
 // 2. The same tray accelerating from rest at a = 2 m/s²: the water is carried (its mean
 //    velocity within 5% of the tray's a·t after 0.5 s — the slosh the start excites is
 //    what remains, measured and printed) with no particle inside a solid after any

@@ -7,8 +7,8 @@
 // Tolerances (issue 7): within 5% at R/dx = 8 and within 2% at R/dx = 16.
 // Spurious currents: U* = |u|max √(ρD/σ) after 200 substeps, printed; asserted only to stay
 // below 1 (a FLIP solver whose curvature comes from a particle SDF sits near 0.1-10; the
-// best VOF codes reach round-off), so that a blow-up fails. docs/validation.md has the
-// resolution and time-step study.
+// best VOF codes reach round-off), so that a blow-up fails. docs/surface-tension.md §4 has
+// the resolution and time-step study.
 #include "drop_util.h"
 
 #include <gtest/gtest.h>
@@ -58,9 +58,9 @@ TEST(StaticDrop, LaplacePressureWithinTwoPercentAtSixteenCellsPerRadius) { check
 
 // The paraboloid fit (fluid.curvature.fit_radius, default 2) against central differences
 // of φf (fit_radius 0; levelset/curvature.h). Reference: the same octant drop, R/dx = 8,
-// 400 substeps, both ways. Expected (measured 2026-12-17, docs/surface-tension.md §6): the
-// differences' κ scatters with the particle surface's bumps and drives spurious currents
-// U* ≈ 0.5–0.9, the fit's ≈ 0.03–0.05, and the kinetic energy decays with the fit.
+// 400 substeps, both ways. Expected (docs/surface-tension.md §2, "Why not central
+// differences of φf" and "The paraboloid fit"): the differences' κ scatters with the
+// particle surface's bumps and drives spurious currents U* ≈ 0.5–0.9, the fit's ≈ 0.03–0.05, and the kinetic energy decays with the fit.
 // Asserted: U* over substeps 201-400 at least 3× lower with the fit, its late
 // kinetic-energy peak below its early one, its jump within issue 7's 5%.
 TEST(StaticDrop, FittedCurvatureQuietsSpuriousCurrents) {

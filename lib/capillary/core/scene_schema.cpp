@@ -119,7 +119,7 @@ std::vector<Key> declare() {
           kNonNegative, "distance between the particle surface and the particles the ghost "
           "images beyond a wetting wall continue; their shear is corrected for the surface's "
           "curvature across the wall by it (0 = sheared at the contact angle itself; 0.5 measured "
-          "for particle_radius 1, docs/validation.md)"),
+          "for particle_radius 1, docs/method-notes.md)"),
         k("fluid.bodies", T::List, "", opt, "", kAny,
           "initial fluid regions; each element has one shape key: box | sphere"),
         k("fluid.bodies[].box", T::Map, "", opt, "", kAny, "an axis-aligned box of liquid"),

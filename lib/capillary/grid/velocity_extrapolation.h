@@ -29,8 +29,8 @@
 //    ghost, whose tangential part has no normal gradient at the wall (zero shear
 //    stress), in place of step 2's linear continuation 2u₁ − u₂ — a shear continued
 //    into a wall, which at a concave edge (floor and wall) grows from transfer to
-//    transfer (a puddle in a translating tray drifts relative to it; docs/validation.md,
-//    "Moving mesh colliders"). (Simplified: the image's
+//    transfer (a puddle in a translating tray drifts relative to it; docs/method-notes.md,
+//    "Solid faces: the free-slip ghost"). (Simplified: the image's
 //    velocity is taken whole, not relative to the solid there, so a rotating solid's
 //    ω × 2φs n between face and image is not corrected — at most 3 voxels × ω.)
 //    With `noSlip` (a viscous fluid)

@@ -40,7 +40,8 @@
 // too. The talk's form is not used because on a θ = 90° hemisphere (10 voxels per
 // radius) it pulls the continuation ½ voxel into the liquid, the contact-line curvature
 // goes negative, and the drop spreads and diverges within milliseconds
-// (docs/validation.md, "Contact angle and sessile drops"). Here a is read from φf at the
+// (docs/method-notes.md, "Algorithm 1 with the tangential distance read at the wall").
+// Here a is read from φf at the
 // wall point above the voxel, x − φs n, by one Newton step along the wall:
 // a = φf(wall) / |∇t φf(wall)|, the tangential slope |∇t φf| clamped to [sin θ, 1].
 // On the dry side of a surface that ends at the wall φf(wall) = a and the slope is 1;

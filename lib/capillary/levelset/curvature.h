@@ -14,7 +14,8 @@
 // the particle SDF is bumpy at the particle spacing and second differences amplify the
 // bumps. Each pass moves a convex surface inward by ~dx²/(3R), biasing κ up by ~1% per
 // pass at R = 8 voxels. The default is 0 because on a running drop even one pass
-// destabilises the flow (docs/surface-tension.md §4); LevelSetFilter::gaussian, which
+// destabilises the flow (docs/surface-tension.md §2, "Why not central differences of φf");
+// LevelSetFilter::gaussian, which
 // renormalises, is not used because it reads an exact sphere's κ worse still.
 //
 // Then, with `fitRadius` r > 0 (the default, 2), κ at each cell is that of a paraboloid
@@ -24,17 +25,18 @@
 // curvature of the surface at its point nearest the cell, the same for every cell beside
 // it. Why not the differences: the particle surface is bumpy at the particle spacing,
 // and the differences' κ, nonlinear in φ, turns those bumps into a bias well above 2/R on
-// a resting drop (docs/surface-tension.md §4c). A fit is linear in the crossings'
+// a resting drop (docs/surface-tension.md §2, "Why not central differences of φf"). A fit
+// is linear in the crossings'
 // heights, so the bumps average out and the spurious currents are several times lower
-// (§6 there).
+// (§2 there, "The paraboloid fit").
 // A paraboloid is not a sphere: fitted alone, it misses the sphere's ρ⁴/(8R³) and reads κ
 // high by O((r/R)²), about 2% at 8 voxels on spheres and cylinders, convex or concave —
 // enough to set a 45° meniscus's pressure 2° of contact angle too wetting. So the fit is
 // done twice: the second time the crossings' heights less the quartic
 // (ρᵀHρ)(ρᵀH²ρ)/8 implied by the first fit's Hessian H (in the frame's u, v), exact to
 // fourth order for spheres and cylinders. One pass, on the same normal matrix, suffices
-// (a second changes κ by < 0.2%); the numbers are in docs/validation.md, "Surface
-// tension". Near a domain wall the crossings are read from φf's mirror image, which is
+// (a second changes κ by < 0.2%); docs/surface-tension.md §2, "The quartic refit", and
+// docs/method-notes.md, "Surface tension". Near a domain wall the crossings are read from φf's mirror image, which is
 // what the walls' symmetry means (fluid_sdf.h).
 // The fit needs ≥ 10 crossings and a well-conditioned system (rcond ≥ 1e-8); where it
 // has not (a thin sheet, a droplet of a few voxels) the differences stand. They stand
@@ -48,7 +50,7 @@
 // The tent is squared because a flat one (weights down to ⅓ at r) lets a whole drop's
 // surface roughen over 1000 substeps and its liquid volume grow; r = 1 finds too few
 // crossings (κ noisier) and r = 3 smooths too much (the same roughening);
-// docs/surface-tension.md §6.
+// docs/surface-tension.md §2, "The paraboloid fit" and "The quartic refit".
 // |κ| is clamped to limit/dx. A voxel grid cannot represent a surface more curved than a
 // sphere about one voxel in radius (κ = 2/dx, the default limit); larger values come from
 // single particles and sheet edges where the SDF is not a distance at all, and left

@@ -18,7 +18,7 @@
 // the images' own outer edge lies beyond the band of every cell inside (a mirror only R
 // deep would put a false surface about 2 voxels beyond the wall and make the wall layer's
 // deep cells read too shallow). Without the mirror a resting pool's surface sags at the
-// walls and drives a steady flow towards them (docs/validation.md, "Domain walls as
+// walls and drives a steady flow towards them (docs/method-notes.md, "Domain walls as
 // exact planes of symmetry").
 // Colliders with a contact angle (`wettable`, may be null): particles within R of such
 // a solid get a ghost image beyond its surface, so that the averaged-sphere surface
@@ -29,7 +29,7 @@
 // the wall at θ maps onto its own straight continuation. Without it the averaged-sphere
 // surface rounds off at the wall (no particles beyond it) and the rounded foot reads as
 // a hydrophobic angle: a θ = 90° hemisphere recedes towards 130° within milliseconds
-// (docs/validation.md, "Contact angle and sessile drops"). Colliders without a contact
+// (docs/method-notes.md, "Ghost particles beyond a wetting wall"). Colliders without a contact
 // angle are not mirrored (the hydrophobic default of the SIGGRAPH talk, README).
 // The mirror-and-shear continues the particle *cloud* straight at the shear's angle, and
 // the averaged-sphere surface lies a distance δ outside the cloud. Flat, both meet the

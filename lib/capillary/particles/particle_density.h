@@ -16,7 +16,7 @@
 // crowded cells expand, sparse cells contract. β = 0 switches it off. Beside a domain
 // wall the kernels are whole too: the particles' mirror images fill them
 // (particles/transfers.h), so the wall cells are counted like any other (without the
-// images their kernels would read low and sink a resting pool; docs/validation.md,
+// images their kernels would read low and sink a resting pool; docs/method-notes.md,
 // "Domain walls as exact planes of symmetry").
 #pragma once
 

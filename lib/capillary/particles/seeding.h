@@ -10,7 +10,8 @@
 // the outermost particle centres, which sit s/2 inside the body (s the particle spacing,
 // dx/∛particlesPerCell). Inset, the surface starts on the body's; seeding the full body
 // would put it about 0.7 voxel outside at r = 1 (a drop too large, its Laplace pressure
-// and Rayleigh period off; docs/validation.md, first table). Box faces on the domain
+// and Rayleigh period off; docs/method-notes.md, "Seeding inset and the two volume
+// readings"). Box faces on the domain
 // walls or against a collider are not inset.
 //
 // Reseeding (after grid→particle): a cell whose centre lies at least `depth` inside the
@@ -24,7 +25,7 @@
 // particle stays, and the cell holds more than `maxPerCell`. No particle is deleted:
 // equal-mass particles are the liquid's mass, and thinning crowded cells would delete it
 // where the density correction does not reach (beside solids and in sheets under 3
-// voxels thick, e.g. a fast blade through a wetting drop or a pour; docs/validation.md,
+// voxels thick, e.g. a fast blade through a wetting drop or a pour; docs/method-notes.md,
 // "Crowded cells pass their excess on"). Never towards the surface: particles moved into
 // the empty outer cells (φf just below 0, the surface lying r beyond the particles) raise
 // bumps whose capillary kick pumps a relaxing cube's kinetic energy

@@ -12,7 +12,7 @@
 // no air mass, the mean is ρ/2, and the bound would be c = 1/√2 for an exact explicit
 // scheme. With the fitted curvature a static drop (R = 8 voxels) keeps its volume within
 // 0.5% and its kinetic energy decays at every c from 0.25 to 4, the spurious currents
-// growing with c (docs/surface-tension.md §0). 1 is the default: half the substeps of
+// growing with c (docs/surface-tension.md §3). 1 is the default: half the substeps of
 // 0.5 with spurious currents still small. (With central-difference curvature,
 // fit_radius 0, c = 1 lets the volume wander; such scenes should set 0.25–0.5.)
 // Frame: dt ≤ time to the next frame; when that is less than two steps the remainder is
