@@ -262,13 +262,10 @@ colliders:
     return r;
 }
 
-// 45° at l_c/dx = 8 (H = 6.1 voxels), μ 0.02 Pa s, 100 ms, the mean over 60–100 ms.
-// Measured 2026-12-18 (6013675): top 0.7205 mm against the ridge's 0.7421 mm over the same
-// columns (−2.9%: the edge holds 43.44°), its edge half a voxel up 5.008 mm against 4.894
-// (0.9 voxel out: the receding line stalls), level-set drift 0.51%, 0.02% lost, 245 s
-// wall on the loaded machine. The same receding puddle at 5 reads 48.1° (3.8 voxels tall),
-// at 10 43.0° (44.5° at μ 0.005; advancing 45.1°); 90° 88.1° at 5, 86.8° at 10
-// (docs/validation.md, "A puddle under gravity"). Asserted: the angle within 3°.
+// 45° at l_c/dx = 8 (H = 6.1 voxels), μ 0.02 Pa s, 100 ms, the mean over 60–100 ms: the
+// receding line stalls a little short of rest, so the edge reads a degree or two under
+// 45° (docs/method-notes.md, "A puddle under gravity"; other angles, resolutions and the
+// advancing puddle: `scripts/verify.py --full puddle`). Asserted: the angle within 3°.
 TEST(Puddle, FortyFiveDegreeRidgeHoldsItsAngleUnderItsWeight) {
     const PuddleRun r = relaxPuddle(45, 8, 0.1, 0.04, 0.02);
     EXPECT_NEAR(r.angle, 45.0, 3.0);

@@ -88,10 +88,8 @@ const double kHemisphereVolume = 2.0 / 3 * M_PI * kR0 * kR0 * kR0;
 
 TEST(SessileDrop, NinetyDegreesKeepsTheHemisphere) {
     // The hemisphere is already the θ = 90° cap: it must stay (angle within 3°, base
-    // radius within 5% of R0). Measured at R0/dx = 8 (2026-12-17, fitted curvature,
-    // capillary_cfl 1): 87.27°, 1.010 mm, level-set drift 0.41% (central differences at
-    // c = 0.5: 89.77°, 0.992 mm); 2026-12-18 with the ghosts' shear corrected for the
-    // surface's curvature (levelset/fluid_sdf.h): 87.31°, 1.009 mm.
+    // radius within 5% of R0). The same drop at 8 and 16 voxels per radius, from
+    // capillary-run's frames: `scripts/verify.py --full sessile-drop`.
     const CapHistory h = relax(90, 8, 0.03, 0.02);
     EXPECT_NEAR(h.meanAngle / kDeg, 90.0, 3.0);
     EXPECT_NEAR(h.meanBase, kR0, 0.05 * kR0);
@@ -100,11 +98,8 @@ TEST(SessileDrop, NinetyDegreesKeepsTheHemisphere) {
 }
 
 TEST(SessileDrop, SixtyDegreesSpreadsToItsCap) {
-    // θ = 60°: the cap of the hemisphere's volume has base radius 1.276 mm. Measured at
-    // R0/dx = 8 (2026-12-17, fitted curvature, c = 1): 60.67°, base 1.299 mm (+1.8%),
-    // inviscid (damped, μ = 0.02: 59.08°, +0.5%; docs/validation.md); 2026-12-18, the ghosts'
-    // shear corrected: 61.48°, 1.289 mm (+1.0%). The issue asks ±3°
-    // and 5% at 16 voxels per radius; this holds them at 8.
+    // θ = 60°: the cap of the hemisphere's volume has base radius 1.276 mm. The bounds
+    // (±3°, 5%) are the ones claimed at 16 voxels per radius, held here at 8, inviscid.
     const CapHistory h = relax(60, 8, 0.03, 0.02);
     const double cap = test::capBaseRadius(kHemisphereVolume, 60 * kDeg);
     EXPECT_NEAR(h.meanAngle / kDeg, 60.0, 3.0);
@@ -118,10 +113,8 @@ TEST(SessileDrop, SixtyDegreesSpreadsToItsCap) {
 
 TEST(SessileDrop, HundredTwentyDegreesContractsToItsCap) {
     // Past 90° (the plane continued beneath the liquid, levelset/contact_angle.h): the
-    // cap of the hemisphere's volume at 120° has base radius 0.727 mm. Measured at
-    // R0/dx = 8 (2026-12-17, fitted curvature, c = 1): 116.87°, base 0.742 mm (+2.1%),
-    // level-set drift 3.08%; 2026-12-18, the ghosts' shear corrected: 116.33°, 0.747 mm
-    // (+2.8%).
+    // cap of the hemisphere's volume at 120° has base radius 0.727 mm; past 90° the bounds
+    // are looser (5°, 6%): the continuation under the liquid is not Algorithm 1's.
     const CapHistory h = relax(120, 8, 0.03, 0.02);
     const double cap = test::capBaseRadius(kHemisphereVolume, 120 * kDeg);
     EXPECT_NEAR(h.meanAngle / kDeg, 120.0, 5.0);
@@ -138,9 +131,8 @@ TEST(SessileDrop, HundredTwentyDegreesContractsToItsCap) {
 // (asserted lost < 3%, the issue's volume bound). The level set's volume reading is
 // reported too, and for the film it is far off (+190–260% measured: a film under two
 // voxels thick reads as one voxel-radius sphere per particle, as spray does — README
-// limitations); on the neutral wall it wanders by 6.4% over the 101 ms at this coarse
-// R0/dx = 6 (1.9% over 30 ms at 8), as the free static drop's does (docs/validation.md)
-// — bounded so that it cannot grow.
+// limitations); on the neutral wall it wanders by a few per cent at this coarse
+// R0/dx = 6, as the free static drop's does — bounded so that it cannot grow.
 // At the scene defaults (max_particles_per_cell 16).
 void runStable(double theta, double volumeReadingBound) {
     constexpr double kLossBound = 0.03;  // the issue's "volume within 3%"
@@ -168,23 +160,15 @@ void runStable(double theta, double volumeReadingBound) {
 // reaches the far walls by 10 ms and sloshes at up to ~1 m/s, heaping; the heap crowds
 // cells past max_particles_per_cell (16, the default), whose excess reseeding moves to
 // their neighbours (particles/seeding.h). The issue's "volume within 3%" bounds the
-// particles here (they are the mass). Measured 2026-12-24 at R0/dx = 6: lost 0.00%, KE
-// max 1.8e-8 J, level-set reading +245%. When reseeding deleted the excess
-// (2026-12-23, 1a4a97c), over three lattices, R0/dx = 6 and dx × 0.97, × 1.03: lost
-// 0.98%, 0.30%, 0.91% (5 crowded cells in 2000 substeps at 6, every one in the layer on
-// the plate), KE max 1.67e-8, 1.59e-8, 1.48e-8 J, level-set reading +228%, +220%, +245%;
-// 2026-12-17, before the ghosts' shear was corrected for the surface's curvature: 14.7%,
-// 7.4%, 16.0%.
+// particles here (they are the mass): none may be lost, since reseeding moves a crowded
+// cell's excess instead of deleting it (a deleting rule loses about 1% on this film).
 TEST(SessileDrop, FullWettingFilmStaysBoundedForTwoThousandSubsteps) { runStable(0, 3.0); }
 TEST(SessileDrop, NeutralWallStaysBoundedForTwoThousandSubsteps) { runStable(90, 0.12); }
 
 // Low angles, where the inviscid drop rocks hardest, with the rocking damped (relax()
 // above): θ = 45° at R0/dx = 8, μ = 0.02 Pa·s, 30 ms, the mean over the last 10 ms.
-// Reference: the cap of the hemisphere's volume, 45°, base 1.449 mm. Measured 2026-12-18
-// with the ghosts' shear corrected (levelset/fluid_sdf.h): 44.87°, base 1.473 mm (+1.7%);
-// 2026-12-17:
-// 44.1–44.3° over 12–40 ms, base 1.481 mm (+2.2%), apex 0.599 mm (cap 0.600). The
-// issue's ±3° and 5% (asked at 16 voxels per radius) are asserted at 8.
+// Reference: the cap of the hemisphere's volume, 45°, base 1.449 mm. The ±3° and 5%
+// claimed at 16 voxels per radius are asserted at 8.
 TEST(SessileDrop, FortyFiveDegreesSettlesToItsCapWhenItsRockingIsDamped) {
     const CapHistory h = relax(45, 8, 0.03, 0.01, 0.02);
     const double cap = test::capBaseRadius(kHemisphereVolume, 45 * kDeg);

@@ -10,11 +10,8 @@
 // and the domain leaves 2.6 mm (the quarter test's extent) between its axis and the
 // walls at either end of its travel.
 //
-// The whole drop, not a half with a symmetry plane at z = 0: the drop's flow along a
-// domain wall reads the wall as partly no-slip (README, limitations: the tangential
-// velocity outside the domain samples as 0). Measured with the half drop (R0/dx = 8,
-// 20 ms): the moving drop lagged the plate by up to 1.98 mm (15.8 voxels, half of U·t)
-// and read 80.4° against 67.0° at rest — the wall's drag, not the contact angle.
+// The whole drop, not a half with a symmetry plane at z = 0, so that the check does not
+// rest on the domain walls' mirror (test_symmetry_planes.cpp checks that on its own).
 //
 // The apparent angle is the spherical cap fitted (tests/physics/spherical_cap.h) with its
 // axis on the plate's frame, x = x0 + U t, z = 0, averaged over the window; the drop

@@ -9,17 +9,13 @@
 // collider 20 voxels thick (a solid thinner than twice the contact-angle depth is
 // continued from both faces, which meet inside it: README, limitations).
 //
-// Measured (10 cells across the gap, 30 ms, μ 0.02 Pa s to settle it), arc / pressure,
-// with the ghosts' shear corrected for the meniscus's curvature (δ = ½ voxel,
-// levelset/fluid_sdf.h) and stage 4 written back into the solid only (2026-12-18):
-// θ = 45° → 45.76° / 45.88°, 60° → 62.04° / 61.64°, 30° → 29.47° / 30.92° (δ 0.3 and the
-// write-back into the liquid beside the wall too: 45.48° / 44.58°, 61.81° / 61.40°, 26.68° /
-// 26.39°). Sheared at θ itself (2026-12-17) they read 42.30° / 41.65°, 61.30° / 60.90° and
-// 22.28° / 20.59° (45° at 20 cells 43.05° / 42.93°): the ghosts continue the particle
-// cloud at θ, and the surface a fraction of a voxel outside the cloud meets the wall at
-// another angle when it is curved (docs/validation.md, "Where the rest of the 45° meniscus's error
-// lives"). Asserted: the arc within 3° (at 30° a radius of 5.8 voxels; sheared at θ it
-// reads 7.7° low), the pressure's angle within 6°.
+// 10 cells across the gap, 30 ms, μ 0.02 Pa s to settle it. The ghosts are sheared for
+// the meniscus's curvature (δ = ½ voxel, levelset/fluid_sdf.h): sheared at θ itself the
+// surface a fraction of a voxel outside the particle cloud meets the wall at another
+// angle when it is curved (docs/method-notes.md, "The ghosts' shear corrected for
+// curvature"). The same meniscus from capillary-run's frames, at 10 and 20 cells and two
+// offsets δ: `scripts/verify.py --full slot-meniscus`. Asserted: the arc within 3° (at
+// 30° a radius of 5.8 voxels), the pressure's angle within 6°.
 #include "drop_util.h"
 
 #include <fmt/format.h>
