@@ -6,7 +6,9 @@
   scripts/verify.py --full sessile-drop --cells 8 16 --variant theta30
   scripts/verify.py --render                     docs/validation.md + README summary from results/
   scripts/verify.py --render --check             exit 1 when those files differ from results/
+  scripts/verify.py --recheck                    re-judge stored runs by the current case.json
   scripts/verify.py --list                       the cases, their variants and resolutions
+  scripts/verify.py --foam sessile-drop          interFoam's side, stored beside the case
 
 A case is a folder in cases/ whose case.json has a "verify" block (scripts/foam/capfoam/
 verification.py explains it): the claim, the reference answer and each check's
@@ -64,7 +66,13 @@ def main():
     ap.add_argument("--variant", nargs="+", help="variants (default: the mode's)")
     ap.add_argument("--render", action="store_true", help="only render the docs from results/")
     ap.add_argument("--check", action="store_true", help="with --render: fail if the docs are stale")
+    ap.add_argument("--recheck", action="store_true",
+                    help="re-evaluate the stored runs against the cases' current tolerances, then render")
     ap.add_argument("--list", action="store_true")
+    ap.add_argument("--foam", action="store_true",
+                    help="run interFoam's side of the cases' variants (hours) and store it in "
+                         "cases/<case>/openfoam-reference.json")
+    ap.add_argument("--np", type=int, default=1, help="with --foam: MPI ranks for interFoam")
     ap.add_argument("--binary", help="capillary-run (default build/drivers/capillary-run)")
     ap.add_argument("--work", default=str(ROOT / "build" / "verify-work"))
     ap.add_argument("--results", help="results folder (default results/, results/quick for --quick)")
@@ -72,11 +80,24 @@ def main():
     args = ap.parse_args()
     if args.list:
         return list_cases()
+    if args.recheck:
+        for name in args.cases or V.verify_case_names():
+            V.recheck(name)
+        return render(check=False)
     if args.render:
         return render(args.check)
-    if not args.mode:
-        ap.error("say --quick or --full (or --render, --list)")
     known = V.verify_case_names()
+    if args.foam:
+        from capfoam.cases import foam_case_names
+        names = [n for n in (args.cases or known) if n in foam_case_names()]
+        for name in names:
+            spec = V.Case(name).spec
+            variants = args.variant or spec["verify"]["modes"]["full"].get("variants") or [V.Case(name).variant]
+            variants = [v for v in variants if v is None or "openfoam" in spec["variants"].get(v, {})]
+            print(f"verify: interFoam reference of {name}: {V.run_foam(name, variants, ROOT / 'build' / 'foam-work', args.np)}")
+        return 0
+    if not args.mode:
+        ap.error("say --quick or --full (or --render, --list, --foam)")
     for name in args.cases:
         if name not in known:
             ap.error(f"no verification case '{name}' (known: {', '.join(known)})")

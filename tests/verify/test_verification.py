@@ -56,7 +56,7 @@ class Checks(unittest.TestCase):
                     self.assertAlmostEqual(run.sets["domain.dx"], run.spec["resolution"]["length"] / run.cells)
                     for c in run.checks:
                         ref = c.get("reference")
-                        if isinstance(ref, str) and not ref.startswith("variant:"):
+                        if isinstance(ref, str) and not ref.startswith(("variant:", "openfoam:")):
                             verification.reference_value(run.case, ref)   # raises if unknown
 
 

@@ -33,12 +33,18 @@ is measured by one code for every case: metrics.py on the frames (series.py's su
 numbers below (`derived.*`). A check's reference is a number, "analytic.<key>"
 (analytic.expected of the case's physics), "physics.<key>", or "variant:<name>": the same
 metric measured by that variant's run at the same resolution, mode and sweep point (a
-comparison of two runs, e.g. a moving plate against one at rest); it passes when
+comparison of two runs, e.g. a moving plate against one at rest), or "openfoam:<metric>":
+interFoam's value of the metric for the same variant, stored beside the case in
+openfoam-reference.json by `scripts/verify.py --foam` (shown, not judged, while there is
+none); it passes when
 
   |measured − reference| ≤ abs_tol,  |measured − reference| ≤ rel_tol·|reference|,
   measured ≤ max,  measured ≥ min      (whichever the check states; all of them).
 
-Derived numbers: max_centroid_lag and mean_centroid_lag, over the second half, of a drop
+A sweep point is either scene keys or {"factor": "σ", "value": "10×", "set": {...},
+"cells": N} (a labelled point of a one-factor-at-a-time map; "cells" changes the
+resolution). Derived numbers: kinetic_energy_over_available of an "impact" case (its
+largest kinetic energy over the most it can be given, available_energy), max_centroid_lag and mean_centroid_lag, over the second half, of a drop
 carried by a plate translating at physics "plate_speed" from "plate_start" (x_c − x0 −
 U t); u_star = |u|max,final √(ρ·2R0/σ) (a static drop's spurious-current
 capillary number), laplace_relative_error (mean of the second half against 2σ/R0).
@@ -72,7 +78,10 @@ class Run:
     def __init__(self, name, variant, cells, sweep, mode):
         self.case = Case(name, variant)
         self.spec = self.case.spec["verify"]
-        self.variant, self.cells, self.sweep, self.mode = variant, cells, dict(sweep), mode
+        point = sweep if "set" in sweep else {"set": sweep}   # a labelled point or bare keys
+        self.factor, self.value = point.get("factor"), point.get("value")
+        cells = point.get("cells", cells)
+        self.variant, self.cells, self.sweep, self.mode = variant, cells, dict(point["set"]), mode
         res = self.spec["resolution"]
         self.dx = res["length"] / cells
         self.case.physics.update(self.spec.get("physics", {}))
@@ -91,12 +100,15 @@ class Run:
     @property
     def key(self):
         parts = [self.variant or "default", f"c{self.cells:g}", self.mode]
-        parts += [f"{k}={v}" for k, v in sorted(self.sweep.items())]
+        if self.factor:
+            parts.append(f"{self.factor}={self.value}")
+        else:
+            parts += [f"{k}={v}" for k, v in sorted(self.sweep.items())]
         return "/".join(parts)
 
     @property
     def folder(self):
-        return self.key.replace("/", "_").replace("=", "-")
+        return "".join(c if c.isalnum() or c in "._-" else "_" for c in self.key.replace("/", "__"))
 
 
 def plan(name, mode, cells=None, variants=None):
@@ -119,6 +131,13 @@ def _get(doc, path):
 def reference_value(case, ref, metric=None, peers=None):
     if isinstance(ref, (int, float)):
         return float(ref)
+    if ref.startswith("openfoam:"):               # interFoam's stored side of the same case
+        stored = openfoam_reference(case.name).get(case.variant or "default")
+        value = _get(stored, ref.split(":", 1)[1])
+        if value is None:
+            raise KeyError(f"no interFoam reference for {case.label} in cases/{case.name}/openfoam-reference.json "
+                           f"(scripts/verify.py --foam {case.name} runs it)")
+        return float(value)
     if ref.startswith("variant:"):                # the same metric of another variant's run
         other = ref.split(":", 1)[1]
         value = _get((peers or {}).get(other), metric)
@@ -136,14 +155,17 @@ def reference_value(case, ref, metric=None, peers=None):
 
 def evaluate(check, case, measured, peers=None):
     value = _get(measured, check["metric"])
-    out = {k: check[k] for k in ("label", "metric", "unit", "reference_of") if k in check}
+    out = {k: check[k] for k in ("label", "metric", "unit", "advice") if k in check}
     out["measured"] = None if value is None or not math.isfinite(float(value)) else float(value)
     ref = None
     if "reference" in check:
         try:
             ref = reference_value(case, check["reference"], check.get("reference_metric", check["metric"]), peers)
         except KeyError as e:
+            # a missing interFoam run is shown, not judged; a missing peer run fails
             out.update(reference=None, note=str(e).strip("'\""), **{"pass": False})
+            if check["reference"].startswith("openfoam:"):
+                out["report_only"] = True
             return out
     out["reference"] = ref
     ok = out["measured"] is not None
@@ -168,8 +190,10 @@ def evaluate(check, case, measured, peers=None):
     return out
 
 
-def derived(case, rows, summary, stats):
+def derived(case, rows, summary, stats, out_dir):
     ph, out = case.physics, {}
+    if case.kind == "impact":
+        out["kinetic_energy_over_available"] = stats["kinetic_energy_max"] / available_energy(case, out_dir)
     if "plate_speed" in ph and rows:             # a drop carried by a translating plate
         t = np.array([r["time"] for r in rows])
         lag = np.array([r["centroid"][0] for r in rows]) - (ph["plate_start"] + ph["plate_speed"] * t)
@@ -183,6 +207,29 @@ def derived(case, rows, summary, stats):
             exact = analytic.laplace_pressure(ph["sigma"], ph["R0"])
             out["laplace_relative_error"] = lp / exact - 1
     return out
+
+
+def available_energy(case, out_dir):
+    """The most energy a drop thrown onto a sliding plate can be given, from the run's own
+    scene (run.json): its kinetic energy at the start, its weight's work falling to the
+    plate, the surface energy of its free surface and of the plate area it can wet, and
+    the kinetic energy of moving with the plate:
+        E = KE(0) + m g h + sigma (4 pi R^2 + A_plate) + m U^2 / 2,
+    m = rho V_liquid(0), h the drop centre's height (physics "drop_height"), R its radius
+    ("R0"), A_plate the domain's floor, U the plate's keyframe translation over its time."""
+    import yaml
+    scene = yaml.safe_load(json.loads((pathlib.Path(out_dir) / "run.json").read_text())["scene"])
+    s0 = run_stats.read_stats(out_dir)
+    fluid, dom = scene["fluid"], scene["domain"]
+    m = fluid.get("density", 1000) * s0["liquid_volume"][0]
+    g = abs(scene.get("gravity", [0, -9.81, 0])[1])
+    sigma = fluid.get("surface_tension", 0) or 0
+    plate = (dom["max"][0] - dom["min"][0]) * (dom["max"][2] - dom["min"][2])
+    keys = scene["colliders"][0]["mesh"].get("keyframes", [])
+    U = abs(keys[-1].get("translation", [0, 0, 0])[0] / keys[-1]["time"]) if len(keys) > 1 else 0.0
+    R = case.physics["R0"]
+    return float(s0["kinetic_energy"][0] + m * g * case.physics["drop_height"]
+                 + sigma * (4 * math.pi * R * R + plate) + 0.5 * m * U * U)
 
 
 def machine():
@@ -211,6 +258,7 @@ def execute(run, work_root, binary=None, keep=False, peers=None):
     sets = [f"{k}={v}" for k, v in run.sets.items()]
     status = run_capillary(run.case, work_root, binary, extra_sets=sets, quiet=True, out=out, scene=run.scene)
     rec = {"key": run.key, "mode": run.mode, "variant": run.variant, "cells": run.cells,
+           "factor": run.factor, "value": run.value,
            "resolution": run.spec["resolution"]["label"], "dx": run.dx, "sweep": run.sweep,
            "set": run.sets, "command": status.get("command"), "status": status["status"],
            "commit": commit(), "machine": machine(),
@@ -222,11 +270,11 @@ def execute(run, work_root, binary=None, keep=False, peers=None):
     stats = run_stats.stats_metrics(out)
     fps = _fps(out)
     summary, rows = {}, []
-    if run.case.kind in ("drop", "rise", "sphere", "slot", "puddle"):
+    if run.case.kind in ("drop", "rise", "sphere", "slot", "puddle"):   # frame metrics
         rows = series.capillary_series(run.case, out, fps)
         summary = series.summarise(run.case, rows)
         summary.pop("final", None)
-    measured = {"summary": summary, "stats": stats, "derived": derived(run.case, rows, summary, stats)}
+    measured = {"summary": summary, "stats": stats, "derived": derived(run.case, rows, summary, stats, out)}
     checks = [evaluate(c, run.case, measured, peers) for c in run.checks]
     rec.update(measured=measured, checks=checks, passed=all(c["pass"] or c.get("report_only") for c in checks) and stats["finite"],
                wall_seconds=stats.get("wall_seconds"), substeps=stats["substeps"],
@@ -244,10 +292,57 @@ def _fps(out):
     return float((scene.get("time") or {}).get("fps", 24))
 
 
+def openfoam_reference(name):
+    """cases/<name>/openfoam-reference.json: {variant: interFoam's summary} (run_foam)."""
+    path = ROOT / "cases" / name / "openfoam-reference.json"
+    return json.loads(path.read_text()) if path.is_file() else {}
+
+
+def run_foam(name, variants, work_root, np=1):
+    """Runs interFoam on the case's variants (foamrun.py, hours each at full length),
+    measures them with the same metrics as capillary's frames, and stores the summaries
+    in cases/<name>/openfoam-reference.json, the case's stored reference data."""
+    from .foamrun import run_openfoam
+    path = ROOT / "cases" / name / "openfoam-reference.json"
+    doc = openfoam_reference(name)
+    for v in variants:
+        case = Case(name, v)
+        dest, record = run_openfoam(case, work_root, np=np)
+        rows = series.openfoam_series(case, dest)
+        summary = series.summarise(case, rows)
+        summary.pop("final", None)
+        doc[v or "default"] = {"summary": summary, "wall_seconds": record.get("wall_seconds"),
+                               "cpu_seconds": record.get("interfoam_cpu_seconds"), "np": np,
+                               "commit": commit(), "machine": machine(),
+                               "finished": datetime.datetime.now().isoformat(timespec="seconds")}
+        tmp = path.with_suffix(".json.tmp")
+        tmp.write_text(dumps(doc) + "\n")
+        tmp.replace(path)
+    return path
+
+
 def peers_of(run, results_dir=RESULTS):
     """{variant: measured} of the stored runs at run's resolution, mode and sweep point."""
     return {r["variant"]: r.get("measured") for r in load_results(run.case.name, results_dir)["runs"]
             if r["cells"] == run.cells and r["mode"] == run.mode and r.get("sweep", {}) == run.sweep}
+
+
+def recheck(name, results_dir=RESULTS):
+    """Re-evaluates the stored runs' checks against the case's current case.json (its
+    tolerances and references), from the measurements already in results/<name>.json."""
+    doc = load_results(name, results_dir)
+    records = []
+    for r in doc.get("runs", []):
+        if r.get("status") != "ok":
+            continue
+        point = {"factor": r.get("factor"), "value": r.get("value"), "set": r.get("sweep", {}), "cells": r["cells"]}
+        run = Run(name, r["variant"], r["cells"], point, r["mode"])
+        peers = {q["variant"]: q.get("measured") for q in doc["runs"]
+                 if q["cells"] == r["cells"] and q["mode"] == r["mode"] and q.get("sweep", {}) == r.get("sweep", {})}
+        r["checks"] = [evaluate(c, run.case, r["measured"], peers) for c in run.checks]
+        r["passed"] = all(c["pass"] or c.get("report_only") for c in r["checks"]) and r["measured"]["stats"]["finite"]
+        records.append(r)
+    return store(name, records, results_dir) if records else None
 
 
 def results_path(name, results_dir=RESULTS):

@@ -10,7 +10,7 @@ Every number in these texts comes from a JSON file; the prose comes from the cas
 import math
 import pathlib
 
-from .cases import ROOT
+from .cases import ROOT, Case
 from .verification import UNITS, load_results, verify_case_names
 
 DOC = ROOT / "docs" / "validation.md"
@@ -58,7 +58,15 @@ def _sweep(r):
 
 
 def _docs():
-    return [(n, load_results(n)) for n in verify_case_names()]
+    """(name, results) per case; the prose (claim, reference) from the case's own
+    case.json, the numbers from its results JSON."""
+    out = []
+    for n in verify_case_names():
+        doc = load_results(n)
+        spec = Case(n).spec["verify"]
+        doc.update(claim=spec["claim"], reference=spec["reference"])
+        out.append((n, doc))
+    return out
 
 
 def headline(run):
@@ -92,6 +100,8 @@ def validation_md(docs):
               "| case | variant | resolution | check | error | wall (s) | substeps | particles |",
               "|---|---|---|---|---:|---:|---:|---:|"]
     for name, doc in docs:
+        if _is_map(name):
+            continue
         for r in doc.get("runs", []):
             c = next((c for c in r.get("checks", []) if c.get("reference")), None)
             lines.append(f"| {name} | {r.get('variant') or '—'} | {r['resolution']} = {r['cells']:g} | "
@@ -105,26 +115,99 @@ def validation_md(docs):
         if not runs:
             lines += ["Not run yet: `results/" + name + ".json` holds no runs.", ""]
             continue
-        lines += ["| variant | resolution | sweep | check | measured | reference | error | tolerance | pass |",
-                  "|---|---|---|---|---:|---:|---:|---|:-:|"]
-        for r in runs:
-            head = f"| {r.get('variant') or '—'} | {r['resolution']} = {r['cells']:g} | {_sweep(r)} "
-            if r.get("status") != "ok":
-                lines.append(head + f"| run failed | — | — | — | — | ✗ |")
-                continue
-            for c in r.get("checks", []):
-                unit = c.get("unit", "")
-                sym = UNITS.get(unit, (1, unit))[1]
-                lines.append(head + f"| {c.get('label', c['metric'])} ({sym}) | {_fmt(c.get('measured'), unit)} | "
-                             f"{_fmt(c.get('reference'), unit)} | {_error(c)} | {_tolerance(c)} | "
-                             f"{'report' if c.get('report_only') else '✓' if c['pass'] else '✗'} |")
-        lines += ["", "| variant | resolution | sweep | wall (s) | substeps | particles | threads |",
-                  "|---|---|---|---:|---:|---:|---:|"]
-        for r in runs:
-            lines.append(f"| {r.get('variant') or '—'} | {r['resolution']} = {r['cells']:g} | {_sweep(r)} | "
-                         f"{_fmt(r.get('wall_seconds'), '', 4)} | {r.get('substeps', '—')} | "
-                         f"{r.get('particles', '—')} | {r.get('threads', '—')} |")
+        if _is_map(name):
+            lines += map_section(name, runs)
+            continue
+        lines += convergence_table(runs)
     return "\n".join(lines) + "\n"
+
+
+def _cell(c):
+    """One check of one run: the measured value, its error against the reference, a mark."""
+    if c.get("measured") is None:
+        return "— ✗" + (f" ({c['note']})" if c.get("note") else "")
+    text = _fmt(c["measured"], c.get("unit", ""))
+    if c.get("reference") is not None:
+        text += f" ({_error(c)})"
+    return text + (" ·" if c.get("report_only") else " ✓" if c["pass"] else " ✗")
+
+
+def convergence_table(runs):
+    """A row per run (variant, resolution, sweep point), a column per check: measured
+    (error against the reference) and ✓/✗ against the tolerance in the header; then the
+    run's cost."""
+    checks = []
+    for r in runs:
+        for c in r.get("checks", []):
+            if c["label"] not in [k["label"] for k in checks]:
+                checks.append(c)
+    head = ["variant", "resolution", "sweep"]
+    for c in checks:
+        sym = UNITS.get(c.get("unit", ""), (1, c.get("unit", "")))[1]
+        head.append(f"{c['label']}{f' ({sym})' if sym else ''}, {_tolerance(c)}")
+    head += ["wall (s)", "substeps", "particles", "threads"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * 3 + "---:|" * (len(checks) + 4)]
+    for r in runs:
+        row = [r.get("variant") or "—", f"{r['resolution']} = {r['cells']:g}", _sweep(r)]
+        by = {c["label"]: c for c in r.get("checks", [])}
+        if r.get("status") != "ok":
+            row += ["run failed"] + [""] * (len(checks) - 1)
+        else:
+            row += [_cell(by[c["label"]]) if c["label"] in by else "" for c in checks]
+        row += [_fmt(r.get("wall_seconds"), "", 4), str(r.get("substeps", "—")), str(r.get("particles", "—")),
+                str(r.get("threads", "—"))]
+        lines.append("| " + " | ".join(row) + " |")
+    lines += ["", "A cell is the measured value (its error against the reference) and ✓ or ✗ against "
+              "the tolerance in the column's head; · marks a number shown at a resolution coarser "
+              "than the claim, not judged. A tolerance that differs for a variant or resolution is "
+              "in the case's case.json.", ""]
+    return lines
+
+
+def _is_map(name):
+    return bool(Case(name).spec["verify"].get("map"))
+
+
+def map_section(name, runs):
+    """A one-factor-at-a-time stability map: a row per point, what failed and what the
+    scene would need (the failed checks' advice, or the solver's error)."""
+    lines = [f"![stability map](figures/{name}.png)", "",
+             "| factor | value | resolution | stable | failed | what the scene would need | wall (s) | substeps |",
+             "|---|---|---|:-:|---|---|---:|---:|"]
+    for r in runs:
+        failed = [c for c in r.get("checks", []) if not c["pass"] and not c.get("report_only")]
+        if r.get("status") != "ok":
+            what, need = "run failed", (r.get("error") or "").splitlines()[0][:160] if r.get("error") else ""
+        else:
+            what = ", ".join(f"{c['label']} {_fmt(c.get('measured'), c.get('unit', ''))}" for c in failed)
+            need = "; ".join(c.get("advice", "") for c in failed)
+        lines.append(f"| {r.get('factor') or '—'} | {r.get('value') or _sweep(r)} | {r['resolution']} = {r['cells']:g} | "
+                     f"{'✓' if r.get('passed') else '✗'} | {what or '—'} | {need or '—'} | "
+                     f"{_fmt(r.get('wall_seconds'), '', 4)} | {r.get('substeps', '—')} |")
+    return lines + [""]
+
+
+def map_figure(name, runs, png):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    factors = list(dict.fromkeys(r.get("factor") or "—" for r in runs))
+    fig, ax = plt.subplots(figsize=(8, 0.5 + 0.45 * len(factors)))
+    for row, f in enumerate(factors):
+        pts = [r for r in runs if (r.get("factor") or "—") == f]
+        for col, r in enumerate(pts):
+            ok = r.get("passed")
+            ax.plot(col, row, "o" if ok else "x", color="tab:green" if ok else "tab:red", ms=9, mew=2)
+            ax.annotate(str(r.get("value")), (col, row), xytext=(0, 7), textcoords="offset points",
+                        ha="center", fontsize=7)
+    ax.set_yticks(range(len(factors)), factors)
+    ax.set_xticks([])
+    ax.set_ylim(-0.7, len(factors) - 0.3)
+    ax.invert_yaxis()
+    ax.set_title(f"{name}: stable (o) or not (x)", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(png, dpi=110, metadata={"Software": None})
+    plt.close(fig)
 
 
 def readme_block(docs):
@@ -157,6 +240,10 @@ def figure(png=FIGURE):
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for name, doc in _docs():
+        if _is_map(name):
+            if doc.get("runs"):
+                map_figure(name, doc["runs"], pathlib.Path(png).parent / f"{name}.png")
+            continue
         pts = sorted((w, e) for e, w in (headline(r) for r in doc.get("runs", [])) if e and w)
         if pts:
             ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=name)
