@@ -17,7 +17,7 @@ packages=(
   libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
   libfmt-dev libspdlog-dev libcli11-dev nlohmann-json3-dev
   openfoam openfoam-examples
-  python3-numpy python3-matplotlib python3-h5py python3-openvdb python3-vtk9
+  python3-numpy python3-matplotlib python3-h5py python3-openvdb python3-vtk9 python3-yaml
 )
 
 missing=()
