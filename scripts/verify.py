@@ -116,7 +116,7 @@ def main():
             verdict = "passed" if rec["passed"] else ("FAILED" if rec["status"] == "ok" else "RUN FAILED")
             print(f" {verdict} ({rec.get('wall_seconds') or 0:.0f} s)")
             for c in rec.get("checks", []):
-                if not c["pass"]:
+                if not c["pass"] and not c.get("report_only"):
                     print(f"    {c.get('label', c['metric'])}: measured {c['measured']}, reference "
                           f"{c.get('reference')}, tolerance {R._tolerance(c)}")
             if rec["status"] != "ok":

@@ -111,6 +111,9 @@ def expected(case):
                "volume": 4.0 / 3.0 * math.pi * ph["R0"] ** 3, "R": ph["R0"]}
         if ph.get("epsilon"):
             out["period"] = rayleigh_period(ph["sigma"], ph["R0"], ph["rho"], ph.get("rho_out", 0.0))
+            if ph.get("mu"):                             # the exact viscous normal mode
+                out["decay_rate"], omega = viscous_drop_mode(ph["R0"], ph["rho"], ph["mu"], ph["sigma"])
+                out["damped_period"] = 2 * math.pi / omega
         else:
             out["max_speed"] = 0.0
         return out

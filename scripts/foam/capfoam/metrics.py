@@ -47,7 +47,8 @@ The interface becomes a profile r(h).
    slot's depth. series.py reads the angle the edge holds from the time-mean top.
 6. Period of a signal s(t): the zero crossings of s - mean(s) (linear interpolation);
    period = 2 * mean spacing of consecutive crossings.  6b: the period of the best
-   least-squares sinusoid (robust to noise and to an offset mean).
+   least-squares sinusoid (robust to noise and to an offset mean).  6c: a damped sinusoid's decay
+   rate and frequency (a viscous drop's mode).
 """
 import math
 
@@ -325,6 +326,29 @@ def puddle_metrics(snap, geom, side, physics):
     V, _ = volume_and_centroid(snap, 1.0, (np.zeros(3), np.array([0.0, 1.0, 0.0]), dx))
     return dict(time=snap.time, top=float(top[:, 1].mean()) if top.size else math.nan,
                 half_area=V / physics["depth"])
+
+
+def damped_fit(t, s, omega_guess, n_omega=201, n_gamma=161):
+    """Step 6c: the (decay rate, angular frequency) of the damped sinusoid
+    s ~ m + e^(-gamma t) (A cos(w t) + B sin(w t)) closest to s(t) in least squares, w
+    scanned over 0.8 ... 1.2 omega_guess and gamma over 0 ... 0.8 omega_guess (the rest
+    linear). -> (gamma, w), NaNs when there are too few samples."""
+    t = np.asarray(t, dtype=float)
+    s = np.asarray(s, dtype=float)
+    keep = np.isfinite(s)
+    t, s = t[keep] - t[keep][0], s[keep]
+    if t.size < 8 or not math.isfinite(omega_guess):
+        return math.nan, math.nan
+    best, best_res = (math.nan, math.nan), math.inf
+    for w in omega_guess * np.linspace(0.8, 1.2, n_omega):
+        for g in omega_guess * np.linspace(0.0, 0.8, n_gamma):
+            e = np.exp(-g * t)
+            A = np.column_stack([np.ones_like(t), e * np.cos(w * t), e * np.sin(w * t)])
+            _, res, *_ = np.linalg.lstsq(A, s, rcond=None)
+            r = float(res[0]) if res.size else math.inf
+            if r < best_res:
+                best, best_res = (float(g), float(w)), r
+    return best
 
 
 def snapshot_metrics(kind, snap, geom, side, physics=None):

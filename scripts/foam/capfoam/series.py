@@ -122,6 +122,8 @@ def summarise(case, series):
             T, n = metrics.period(t, a2, skip=0.0)
             out["period_zero_crossings"], out["period_crossings"] = T, n
             out["period"] = metrics.period_fit(t, a2)
+            if case.physics.get("mu"):                  # a viscous drop: its decay rate too
+                out["decay_rate"], out["damped_omega"] = metrics.damped_fit(t, a2, 2 * math.pi / out["period"])
         lp = column(series, "laplace_pressure")
         if np.isfinite(lp).any():
             half = t >= 0.5 * t[-1]

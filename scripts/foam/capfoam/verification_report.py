@@ -244,9 +244,12 @@ def figure(png=FIGURE):
             if doc.get("runs"):
                 map_figure(name, doc["runs"], pathlib.Path(png).parent / f"{name}.png")
             continue
-        pts = sorted((w, e) for e, w in (headline(r) for r in doc.get("runs", [])) if e and w)
-        if pts:
-            ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=name)
+        runs = doc.get("runs", [])
+        for variant in dict.fromkeys(r.get("variant") for r in runs):
+            pts = sorted((w, e) for e, w in (headline(r) for r in runs if r.get("variant") == variant) if e and w)
+            if pts:                           # one line per case and variant, through its resolutions
+                ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-",
+                          label=name + (f" {variant}" if variant else ""))
     ax.set_xlabel("wall time of the run (s)")
     ax.set_ylabel("relative error of the first check")
     ax.grid(True, which="both", alpha=0.3)
