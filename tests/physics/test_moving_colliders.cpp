@@ -109,7 +109,7 @@ TEST(MovingCollider, TranslatingTrayCarriesPuddleAtRest) {
     // The bound: every particle's speed relative to the tray under 1% of U after
     // 0.5 s. Measured 2026-12-17: max 0.87%, rms 0.18% of U (0.76%, 0.14% at rest). With
     // the linear continuation of the velocity into the solids that the free-slip ghost
-    // replaced (grid/velocity_extrapolation.h) it was max 17.7%, rms 1.69%: the concave
+    // replaced (sim/velocity_extrapolation.h) it was max 17.7%, rms 1.69%: the concave
     // edge of floor and front wall amplified the correction's noise transfer by transfer.
     EXPECT_LT(moving.maxRelativeSpeed, 0.01 * U);
     EXPECT_LT(moving.rmsRelativeSpeed, 0.005 * U);

@@ -1,4 +1,4 @@
-// Velocity extrapolation (grid/velocity_extrapolation.h) beside a static concave solid
+// Velocity extrapolation (sim/velocity_extrapolation.h) beside a static concave solid
 // edge: a floor y ≤ 4 mm and a wall z ≥ 12 mm, both on grid planes (1 mm voxels), water
 // below a free surface at y = 10 mm.
 //
@@ -14,7 +14,7 @@
 #include "capillary/geometry/solid_fractions.h"
 #include "capillary/geometry/solid_set.h"
 #include "capillary/grid/fluid_cell_index.h"
-#include "capillary/grid/velocity_extrapolation.h"
+#include "capillary/sim/velocity_extrapolation.h"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>

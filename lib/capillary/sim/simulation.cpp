@@ -2,13 +2,13 @@
 
 #include "capillary/geometry/analytic_shape.h"
 #include "capillary/geometry/solid_fractions.h"
-#include "capillary/grid/velocity_extrapolation.h"
 #include "capillary/levelset/contact_angle.h"
 #include "capillary/levelset/curvature.h"
 #include "capillary/particles/advection.h"
 #include "capillary/particles/particle_density.h"
 #include "capillary/particles/seeding.h"
 #include "capillary/particles/transfers.h"
+#include "capillary/sim/velocity_extrapolation.h"
 #include "capillary/solvers/pressure_projection.h"
 
 #include <openvdb/tools/Morphology.h>

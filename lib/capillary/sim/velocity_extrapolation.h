@@ -1,4 +1,4 @@
-// capillary/grid/velocity_extrapolation.h — fill faces the pressure solve did not
+// capillary/sim/velocity_extrapolation.h — fill faces the pressure solve did not
 // reach, so that advection and grid→particle transfer see a sensible field near the
 // surface and in the solids.
 //

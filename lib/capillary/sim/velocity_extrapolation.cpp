@@ -1,4 +1,4 @@
-#include "capillary/grid/velocity_extrapolation.h"
+#include "capillary/sim/velocity_extrapolation.h"
 
 #include "capillary/geometry/solid_fractions.h"
 
