@@ -16,7 +16,7 @@
 // -log_view) are passed to PETSc; they come after the driver's own arguments.
 #include "capillary/core/error.h"
 #include "capillary/core/scene.h"
-#include "capillary/sim/run_scene.h"
+#include "capillary/io/run_scene.h"
 #include "capillary/solvers/petsc_session.h"
 
 #include <CLI/CLI.hpp>

@@ -1,4 +1,4 @@
-// capillary/sim/run_scene.h — the frame loop: substeps to each frame time, frames out.
+// capillary/io/run_scene.h — the frame loop: substeps to each frame time, frames out.
 //
 //   RunTotals t = runScene(scene, {"out", /*quiet=*/false, petscOptions});
 //

@@ -1,4 +1,4 @@
-#include "capillary/sim/run_scene.h"
+#include "capillary/io/run_scene.h"
 
 #include "capillary/core/error.h"
 #include "capillary/io/frame_writer.h"
