@@ -43,7 +43,8 @@ none); it passes when
 
 A sweep point is either scene keys or {"factor": "σ", "value": "10×", "set": {...},
 "cells": N} (a labelled point of a one-factor-at-a-time map; "cells" changes the
-resolution). Derived numbers: kinetic_energy_over_available of an "impact" case (its
+resolution; "report_only": true shows the point's numbers without judging them, for a
+setting the claim is not made at). Derived numbers: kinetic_energy_over_available of an "impact" case (its
 largest kinetic energy over the most it can be given, available_energy), max_centroid_lag and mean_centroid_lag, over the second half, of a drop
 carried by a plate translating at physics "plate_speed" from "plate_start" (x_c − x0 −
 U t); u_star = |u|max,final √(ρ·2R0/σ) (a static drop's spurious-current
@@ -92,6 +93,8 @@ class Run:
         for c in self.spec["checks"]:
             c = {**c, **over.get(c["label"], {})}
             c.update(c.pop("by_cells", {}).get(f"{cells:g}", {}))
+            if point.get("report_only"):     # a study point: measured and shown, not judged
+                c["report_only"] = True
             if not c.get("skip"):
                 self.checks.append(c)
         self.sets = {**self.case.capillary_sets, **self.spec.get("set", {}),
