@@ -53,8 +53,10 @@ inline std::unique_ptr<const Simulation> buildSimulation(int n) {
     const Scene scene = loadSceneFromString(sceneYaml(n), fmt::format("<bench {}^3>", n));
     const auto t0 = std::chrono::steady_clock::now();
     auto sim = std::make_unique<const Simulation>(scene);
-    fmt::print(stderr, "N={}: Simulation built in {:.1f} s: {} particles, {} fluid cells, peak RSS {:.2f} GiB\n",
-               n, since(t0), sim->particles().size(), sim->fluidCells().size(), peakRssGiB());
+    fmt::print(
+        stderr,
+        "N={}: Simulation built in {:.1f} s: {} particles, {} fluid cells, peak RSS {:.2f} GiB\n",
+        n, since(t0), sim->particles().size(), sim->fluidCells().size(), peakRssGiB());
     return sim;
 }
 

@@ -53,8 +53,8 @@ const std::map<std::string, Options> kMethods = {
     {"jacobi-unprec", {{"pc_type", "jacobi"}, {"ksp_norm_type", "unpreconditioned"}}},
 };
 
-using capillary::bench::peakRssGiB;
 using capillary::bench::buildSimulation;
+using capillary::bench::peakRssGiB;
 using capillary::bench::since;
 using capillary::bench::threadCpuSeconds;
 
@@ -63,7 +63,8 @@ struct Row {
     std::string method, status;
     int64_t rows = 0;
     int iterations = 0;
-    double setup = 0, solve = 0, wall = 0, cpu = 0, residual = 0, rhsNorm = 0, divBefore = 0, divAfter = 0;
+    double setup = 0, solve = 0, wall = 0, cpu = 0, residual = 0, rhsNorm = 0, divBefore = 0,
+           divAfter = 0;
 };
 
 }  // namespace
@@ -78,8 +79,9 @@ int main(int argc, char** argv) {
     int maxIt = 20000;
     double dt = 1e-3;
     app.add_option("--sizes", sizes, "cells per side")->delimiter(',');
-    app.add_option("--methods", methods, "amg, jacobi, icc, gamg, amg-agg0, amg-st25, "
-                                         "amg-pmis, amg-unprec, jacobi-unprec")
+    app.add_option("--methods", methods,
+                   "amg, jacobi, icc, gamg, amg-agg0, amg-st25, "
+                   "amg-pmis, amg-unprec, jacobi-unprec")
         ->delimiter(',');
     app.add_option("--out", out, "Markdown (or .csv) table of the results");
     app.add_option("--max-it", maxIt, "KSP iteration cap (reported as not converged)");
@@ -114,7 +116,7 @@ int main(int argc, char** argv) {
                 capillary::MacVelocity u = sim.velocity().deepCopy();
                 const float dv = float(sim.scene().gravity[1] * dt);
                 openvdb::tree::LeafManager<openvdb::FloatTree> leaves(u.comp[1]->tree());
-                leaves.foreach([dv](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
+                leaves.foreach ([dv](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
                     for (auto it = leaf.beginValueOn(); it; ++it) it.setValue(it.getValue() + dv);
                 });
                 Row r;
@@ -124,7 +126,8 @@ int main(int argc, char** argv) {
 
                 // 4. This method's options, solve, then clear them (defaults come back).
                 for (const auto& [k, v] : kMethods.at(m))
-                    CAPILLARY_PETSC(PetscOptionsSetValue(nullptr, ("-pressure_" + k).c_str(), v.c_str()));
+                    CAPILLARY_PETSC(
+                        PetscOptionsSetValue(nullptr, ("-pressure_" + k).c_str(), v.c_str()));
                 t0 = std::chrono::steady_clock::now();
                 const double cpu0 = threadCpuSeconds();
                 try {
@@ -147,12 +150,14 @@ int main(int argc, char** argv) {
                 r.wall = since(t0);
                 r.cpu = threadCpuSeconds() - cpu0;
                 for (const auto& kv : kMethods.at(m))
-                    CAPILLARY_PETSC(PetscOptionsClearValue(nullptr, ("-pressure_" + kv.first).c_str()));
-                fmt::print(stderr, "  {:>13}: {} its, setup {:.2f} s, solve {:.2f} s (call {:.2f} s "
-                                   "wall, {:.2f} s CPU), residual {:.2e} (rhs {:.2e}), max|div| "
-                                   "{:.2e} -> {:.2e} 1/s, {}; peak RSS {:.2f} GiB\n",
-                           m, r.iterations, r.setup, r.solve, r.wall, r.cpu, r.residual, r.rhsNorm, r.divBefore,
-                           r.divAfter, r.status, peakRssGiB());
+                    CAPILLARY_PETSC(
+                        PetscOptionsClearValue(nullptr, ("-pressure_" + kv.first).c_str()));
+                fmt::print(stderr,
+                           "  {:>13}: {} its, setup {:.2f} s, solve {:.2f} s (call {:.2f} s "
+                           "wall, {:.2f} s CPU), residual {:.2e} (rhs {:.2e}), max|div| "
+                           "{:.2e} -> {:.2e} 1/s, {}; peak RSS {:.2f} GiB\n",
+                           m, r.iterations, r.setup, r.solve, r.wall, r.cpu, r.residual, r.rhsNorm,
+                           r.divBefore, r.divAfter, r.status, peakRssGiB());
                 results.push_back(r);
             }
         }
@@ -174,15 +179,17 @@ int main(int argc, char** argv) {
     for (const Row& r : results) {
         const double perM = (r.setup + r.solve) / (double(r.rows) * 1e-6);
         if (csv)
-            f << fmt::format("{},{},{},{},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3e},{:.3e},{:.3e},"
-                             "{:.3e},\"{}\"\n",
-                             r.n, r.method, r.rows, r.iterations, r.setup, r.solve, perM, r.wall,
-                             r.cpu, r.residual, r.rhsNorm, r.divBefore, r.divAfter, r.status);
+            f << fmt::format(
+                "{},{},{},{},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3e},{:.3e},{:.3e},"
+                "{:.3e},\"{}\"\n",
+                r.n, r.method, r.rows, r.iterations, r.setup, r.solve, perM, r.wall, r.cpu,
+                r.residual, r.rhsNorm, r.divBefore, r.divAfter, r.status);
         else
-            f << fmt::format("| {} | {} | {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.2e} | "
-                             "{:.1e} → {:.1e} | {} |\n",
-                             r.n, r.method, r.rows, r.iterations, r.setup, r.solve, perM,
-                             r.wall > 0 ? r.cpu / r.wall : 0.0, r.residual, r.divBefore, r.divAfter, r.status);
+            f << fmt::format(
+                "| {} | {} | {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.2e} | "
+                "{:.1e} → {:.1e} | {} |\n",
+                r.n, r.method, r.rows, r.iterations, r.setup, r.solve, perM,
+                r.wall > 0 ? r.cpu / r.wall : 0.0, r.residual, r.divBefore, r.divAfter, r.status);
     }
     fmt::print(stderr, "capillary-bench-pressure: {} rows in {}\n", results.size(), out);
     return 0;

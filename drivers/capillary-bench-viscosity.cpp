@@ -82,8 +82,8 @@ const std::map<std::string, Options> kMethods = {
     {"icc", {{"pc_type", "icc"}}},
 };
 
-using capillary::bench::peakRssGiB;
 using capillary::bench::buildSimulation;
+using capillary::bench::peakRssGiB;
 using capillary::bench::since;
 using capillary::bench::threadCpuSeconds;
 
@@ -121,7 +121,7 @@ struct Row {
     int64_t rows = 0;
     int iterations = 0;
     double assembly = 0, setup = 0, solve = 0, wall = 0, cpu = 0, residual = 0, rhsNorm = 0;
-    double pressureSeconds = 0;                 // setup + solve of this N's pressure row
+    double pressureSeconds = 0;  // setup + solve of this N's pressure row
     // m/s, NaN when not measured: the viscous change max|u − u*| (open faces), and
     // max|u − u_ref| over the open and the liquid faces.
     double change = NAN, diffRef = NAN, diffRefLiquid = NAN;
@@ -137,8 +137,9 @@ std::string dashIfNan(double v, const char* format) {
 int main(int argc, char** argv) {
     // 1. Command line: ours first, PETSc's from the first single-dash option on.
     auto [ours, petsc] = capillary::splitPetscArguments(argc, argv);
-    CLI::App app{"capillary-bench-viscosity: time the viscosity solve per method, size and "
-                 "viscosity, against the pressure solve"};
+    CLI::App app{
+        "capillary-bench-viscosity: time the viscosity solve per method, size and "
+        "viscosity, against the pressure solve"};
     std::vector<int> sizes{64, 128};
     std::vector<double> mus{1e-3, 1.0};
     std::vector<std::string> methods{"amg", "amg-nodal", "gamg", "jacobi"};
@@ -150,7 +151,8 @@ int main(int argc, char** argv) {
     app.add_option("--methods", methods, "amg, amg-nodal, amg-nodal-nf3, gamg, jacobi, icc")
         ->delimiter(',');
     app.add_option("--out", out, "Markdown (or .csv) table of the results");
-    app.add_option("--max-it", maxIt, "KSP iteration cap of both systems (reported as not converged)");
+    app.add_option("--max-it", maxIt,
+                   "KSP iteration cap of both systems (reported as not converged)");
     app.add_option("--dt", dt, "time step (s)");
     bool warmup = true;
     app.add_flag("!--no-warmup", warmup, "skip the untimed warm-up solves per N");
@@ -181,7 +183,7 @@ int main(int argc, char** argv) {
             capillary::MacVelocity ustar = sim.velocity().deepCopy();
             const float dv = float(sim.scene().gravity[1] * dt);
             openvdb::tree::LeafManager<openvdb::FloatTree> leaves(ustar.comp[1]->tree());
-            leaves.foreach([dv](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
+            leaves.foreach ([dv](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
                 for (auto it = leaf.beginValueOn(); it; ++it) it.setValue(it.getValue() + dv);
             });
 
@@ -189,15 +191,15 @@ int main(int argc, char** argv) {
             //    The first call of each pays the allocator's and hypre's first-touch costs
             //    (about 0.2 s at 64³), which a run pays once, not every substep.
             if (warmup) try {
-                capillary::MacVelocity u = ustar.deepCopy();
-                capillary::projectPressure(sim.pressureInputs(dt), u);
-                u = ustar.deepCopy();
-                capillary::ViscosityInputs in = sim.viscosityInputs(dt);
-                in.viscosity = mus.empty() ? 1e-3 : mus.front();
-                capillary::solveViscosity(in, u);
-            } catch (const capillary::Error&) {
-                // a capped solve is not thrown; a failure is timed and reported below
-            }
+                    capillary::MacVelocity u = ustar.deepCopy();
+                    capillary::projectPressure(sim.pressureInputs(dt), u);
+                    u = ustar.deepCopy();
+                    capillary::ViscosityInputs in = sim.viscosityInputs(dt);
+                    in.viscosity = mus.empty() ? 1e-3 : mus.front();
+                    capillary::solveViscosity(in, u);
+                } catch (const capillary::Error&) {
+                    // a capped solve is not thrown; a failure is timed and reported below
+                }
 
             // 5. The pressure solve on the same state (defaults: BoomerAMG-CG, rtol 1e-8).
             double pressureSeconds = NAN;
@@ -223,8 +225,9 @@ int main(int argc, char** argv) {
                     r.residual = p.solve.residual;
                     r.rhsNorm = p.solve.rhsNorm;
                     r.converged = p.solve.reason != "CONVERGED_ITS";
-                    r.status = r.converged ? p.solve.reason
-                                           : fmt::format("not converged in {} iterations", r.iterations);
+                    r.status = r.converged
+                                   ? p.solve.reason
+                                   : fmt::format("not converged in {} iterations", r.iterations);
                     pressureSeconds = r.setup + r.solve;
                 } catch (const capillary::Error& e) {
                     r.solve = since(t0);
@@ -234,11 +237,13 @@ int main(int argc, char** argv) {
                 r.cpu = threadCpuSeconds() - cpu0;
                 r.assembly = r.wall - r.setup - r.solve;
                 r.pressureSeconds = pressureSeconds;
-                fmt::print(stderr, "  pressure amg (rtol {:.0e}): {} rows, {} its, assembly {:.2f} s, setup "
-                                   "{:.2f} s, solve {:.2f} s ({:.2f} s CPU / {:.2f} s wall), |r|/|b| "
-                                   "{:.2e}, {}\n",
-                           r.rtol, r.rows, r.iterations, r.assembly, r.setup, r.solve, r.cpu, r.wall,
-                           r.rhsNorm > 0 ? r.residual / r.rhsNorm : 0.0, r.status);
+                fmt::print(
+                    stderr,
+                    "  pressure amg (rtol {:.0e}): {} rows, {} its, assembly {:.2f} s, setup "
+                    "{:.2f} s, solve {:.2f} s ({:.2f} s CPU / {:.2f} s wall), |r|/|b| "
+                    "{:.2e}, {}\n",
+                    r.rtol, r.rows, r.iterations, r.assembly, r.setup, r.solve, r.cpu, r.wall,
+                    r.rhsNorm > 0 ? r.residual / r.rhsNorm : 0.0, r.status);
                 results.push_back(r);
             }
 
@@ -262,17 +267,19 @@ int main(int argc, char** argv) {
                     // hypre's nodal set-up with num_functions 3 reads past its arrays (SEGV
                     // at 128³) unless the rows come in whole nodes of 3; never risk it.
                     const Options& opts = kMethods.at(m);
-                    const bool forcesNodes = std::any_of(opts.begin(), opts.end(), [](const auto& kv) {
-                        return kv.first == "pc_hypre_boomeramg_numfunctions";
-                    });
+                    const bool forcesNodes =
+                        std::any_of(opts.begin(), opts.end(), [](const auto& kv) {
+                            return kv.first == "pc_hypre_boomeramg_numfunctions";
+                        });
                     if (forcesNodes && (rowsSeen == 0 || rowsSeen % 3 != 0)) {
                         r.rows = rowsSeen;
                         r.ran = false;
                         r.status = rowsSeen == 0
                                        ? "skipped: run a method before it to count the unknowns"
-                                       : fmt::format("skipped: {} unknowns are not a multiple of 3 "
-                                                     "(hypre crashes, SEGV)",
-                                                     rowsSeen);
+                                       : fmt::format(
+                                             "skipped: {} unknowns are not a multiple of 3 "
+                                             "(hypre crashes, SEGV)",
+                                             rowsSeen);
                         fmt::print(stderr, "  viscosity mu={:g} {:>13}: {}\n", mu, m, r.status);
                         results.push_back(r);
                         continue;
@@ -280,7 +287,8 @@ int main(int argc, char** argv) {
 
                     // 6. This method's options, solve, then clear them (defaults come back).
                     for (const auto& [k, v] : kMethods.at(m))
-                        CAPILLARY_PETSC(PetscOptionsSetValue(nullptr, ("-viscosity_" + k).c_str(), v.c_str()));
+                        CAPILLARY_PETSC(
+                            PetscOptionsSetValue(nullptr, ("-viscosity_" + k).c_str(), v.c_str()));
                     t0 = std::chrono::steady_clock::now();
                     const double cpu0 = threadCpuSeconds();
                     try {
@@ -293,9 +301,9 @@ int main(int argc, char** argv) {
                         r.residual = v.solve.residual;
                         r.rhsNorm = v.solve.rhsNorm;
                         r.converged = v.solve.reason != "CONVERGED_ITS";
-                        r.status = r.converged
-                                       ? v.solve.reason
-                                       : fmt::format("not converged in {} iterations", r.iterations);
+                        r.status = r.converged ? v.solve.reason
+                                               : fmt::format("not converged in {} iterations",
+                                                             r.iterations);
                     } catch (const capillary::Error& e) {
                         r.solve = since(t0);
                         r.status = fmt::format("failed ({:.1f} s): {}", r.solve, e.what());
@@ -304,7 +312,8 @@ int main(int argc, char** argv) {
                     r.cpu = threadCpuSeconds() - cpu0;
                     r.assembly = r.wall - r.setup - r.solve;
                     for (const auto& kv : kMethods.at(m))
-                        CAPILLARY_PETSC(PetscOptionsClearValue(nullptr, ("-viscosity_" + kv.first).c_str()));
+                        CAPILLARY_PETSC(
+                            PetscOptionsClearValue(nullptr, ("-viscosity_" + kv.first).c_str()));
                     if (r.rows > 0) {
                         r.change = maxDifference(sim, u, ustar).open;
                         if (reference) {
@@ -316,14 +325,16 @@ int main(int argc, char** argv) {
                             r.diffRef = r.diffRefLiquid = 0;
                         }
                     }
-                    fmt::print(stderr, "  viscosity mu={:g} {:>13} (rtol {:.0e}): {} rows, {} its, assembly "
-                                       "{:.2f} s, setup {:.2f} s, solve {:.2f} s ({:.2f} s CPU / {:.2f} s "
-                                       "wall), |r|/|b| {:.2e}, max|u-u*| {:.2e}, max|u-u_ref| {:.2e} (liquid "
-                                       "{:.2e}), {}; "
-                                       "peak RSS {:.2f} GiB\n",
-                               mu, m, r.rtol, r.rows, r.iterations, r.assembly, r.setup, r.solve, r.cpu,
-                               r.wall, r.rhsNorm > 0 ? r.residual / r.rhsNorm : 0.0, r.change, r.diffRef,
-                               r.diffRefLiquid, r.status, peakRssGiB());
+                    fmt::print(
+                        stderr,
+                        "  viscosity mu={:g} {:>13} (rtol {:.0e}): {} rows, {} its, assembly "
+                        "{:.2f} s, setup {:.2f} s, solve {:.2f} s ({:.2f} s CPU / {:.2f} s "
+                        "wall), |r|/|b| {:.2e}, max|u-u*| {:.2e}, max|u-u_ref| {:.2e} (liquid "
+                        "{:.2e}), {}; "
+                        "peak RSS {:.2f} GiB\n",
+                        mu, m, r.rtol, r.rows, r.iterations, r.assembly, r.setup, r.solve, r.cpu,
+                        r.wall, r.rhsNorm > 0 ? r.residual / r.rhsNorm : 0.0, r.change, r.diffRef,
+                        r.diffRefLiquid, r.status, peakRssGiB());
                     results.push_back(r);
                 }
                 // A failed solve returns no row count; every method has the same system.
@@ -350,31 +361,35 @@ int main(int argc, char** argv) {
              "status |\n"
              "|---|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
     for (const Row& r : results) {
-        const double perM = r.ran && r.rows > 0 ? (r.setup + r.solve) / (double(r.rows) * 1e-6) : NAN;
-        const double ratio = r.ran && r.pressureSeconds > 0 ? (r.setup + r.solve) / r.pressureSeconds : NAN;
+        const double perM =
+            r.ran && r.rows > 0 ? (r.setup + r.solve) / (double(r.rows) * 1e-6) : NAN;
+        const double ratio =
+            r.ran && r.pressureSeconds > 0 ? (r.setup + r.solve) / r.pressureSeconds : NAN;
         const double rel = r.rhsNorm > 0 ? r.residual / r.rhsNorm : NAN;
         const std::string mu = r.system == "pressure" ? "—" : fmt::format("{:g}", r.mu);
         if (csv)
-            f << fmt::format("{},{},{},{},{:g},{},{},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},"
-                             "{:.3f},{:.3e},{:.3e},{:.3e},{:.3e},{:.3e},\"{}\"\n",
-                             r.n, r.system, r.system == "pressure" ? std::string() : mu, r.method,
-                             r.rtol, r.rows, r.iterations, r.assembly, r.setup, r.solve, perM, ratio,
-                             r.wall, r.cpu, r.residual, r.rhsNorm, r.change, r.diffRef, r.diffRefLiquid,
-                             r.status);
+            f << fmt::format(
+                "{},{},{},{},{:g},{},{},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},"
+                "{:.3f},{:.3e},{:.3e},{:.3e},{:.3e},{:.3e},\"{}\"\n",
+                r.n, r.system, r.system == "pressure" ? std::string() : mu, r.method, r.rtol,
+                r.rows, r.iterations, r.assembly, r.setup, r.solve, perM, ratio, r.wall, r.cpu,
+                r.residual, r.rhsNorm, r.change, r.diffRef, r.diffRefLiquid, r.status);
         else if (!r.ran)
-            f << fmt::format("| {} | {} | {} | {} | {:g} | {} | — | — | — | — | — | — | — | — | — | — "
-                             "| {} |\n",
-                             r.n, r.system, mu, r.method, r.rtol, r.rows, r.status);
+            f << fmt::format(
+                "| {} | {} | {} | {} | {:g} | {} | — | — | — | — | — | — | — | — | — | — "
+                "| {} |\n",
+                r.n, r.system, mu, r.method, r.rtol, r.rows, r.status);
         else
-            f << fmt::format("| {} | {} | {} | {} | {:g} | {} | {} | {:.2f} | {:.2f} | {:.2f} | {} | "
-                             "{} | {:.2f} | {} | {} | {} | {} |\n",
-                             r.n, r.system, mu, r.method, r.rtol, r.rows, r.iterations, r.assembly,
-                             r.setup, r.solve, dashIfNan(perM, "{:.2f}"), dashIfNan(ratio, "{:.2f}"),
-                             r.wall > 0 ? r.cpu / r.wall : 0.0, dashIfNan(rel, "{:.1e}"),
-                             dashIfNan(r.change, "{:.1e}"),
-                             std::isnan(r.diffRef) ? std::string("—")
-                                                   : fmt::format("{:.1e} / {:.1e}", r.diffRef, r.diffRefLiquid),
-                             r.status);
+            f << fmt::format(
+                "| {} | {} | {} | {} | {:g} | {} | {} | {:.2f} | {:.2f} | {:.2f} | {} | "
+                "{} | {:.2f} | {} | {} | {} | {} |\n",
+                r.n, r.system, mu, r.method, r.rtol, r.rows, r.iterations, r.assembly, r.setup,
+                r.solve, dashIfNan(perM, "{:.2f}"), dashIfNan(ratio, "{:.2f}"),
+                r.wall > 0 ? r.cpu / r.wall : 0.0, dashIfNan(rel, "{:.1e}"),
+                dashIfNan(r.change, "{:.1e}"),
+                std::isnan(r.diffRef) ? std::string("—")
+                                      : fmt::format("{:.1e} / {:.1e}", r.diffRef, r.diffRefLiquid),
+                r.status);
     }
     std::ofstream(out) << f.str();
     std::cout << f.str();

@@ -30,8 +30,10 @@ int main(int argc, char** argv) {
     auto [ours, petsc] = capillary::splitPetscArguments(argc, argv);
     for (const std::string& a : petsc)
         if (a.rfind("--", 0) == 0) {
-            fmt::print(stderr, "capillary-run: error: driver option {} after the PETSc options; "
-                               "put the scene and --options first, PETSc options last\n", a);
+            fmt::print(stderr,
+                       "capillary-run: error: driver option {} after the PETSc options; "
+                       "put the scene and --options first, PETSc options last\n",
+                       a);
             return 2;
         }
 
@@ -45,8 +47,9 @@ int main(int argc, char** argv) {
     app.add_option("--set", overrides, "override a scene key: key.path=value (repeatable)")
         ->expected(1)
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-    app.footer("PETSc options (-pressure_ksp_monitor, -pressure_pc_type gamg, -log_view, ...)\n"
-               "come after the driver's own arguments and are passed to PETSc.");
+    app.footer(
+        "PETSc options (-pressure_ksp_monitor, -pressure_pc_type gamg, -log_view, ...)\n"
+        "come after the driver's own arguments and are passed to PETSc.");
     app.add_flag("--quiet", quiet, "no progress on stderr");
     CLI::Option* helpSceneFlag =
         app.add_flag("--help-scene", helpScene, "list every scene key with unit, default and help");
@@ -60,7 +63,7 @@ int main(int argc, char** argv) {
     CLI11_PARSE(app, int(ourArgv.size()), ourArgv.data());
     if (helpScene) {
         fmt::print("{}", helpFormat == "markdown" ? capillary::sceneSchemaMarkdown()
-                                                   : capillary::sceneSchemaHelp());
+                                                  : capillary::sceneSchemaHelp());
         return 0;
     }
 
@@ -69,10 +72,9 @@ int main(int argc, char** argv) {
         capillary::PetscSession session(petsc);
         openvdb::initialize();
         const capillary::Scene scene =
-            scenePath.empty()
-                ? capillary::loadSceneFromString(capillary::defaultSceneYaml(), "<built-in>",
-                                                 overrides)
-                : capillary::loadScene(scenePath, overrides);
+            scenePath.empty() ? capillary::loadSceneFromString(capillary::defaultSceneYaml(),
+                                                               "<built-in>", overrides)
+                              : capillary::loadScene(scenePath, overrides);
         if (outDir.empty()) outDir = scene.output.dir;
 
         // 4. Run.
@@ -81,8 +83,10 @@ int main(int argc, char** argv) {
             fmt::print(stderr, "capillary-run: {} frames, {} substeps in {:.1f} s; output in {}\n",
                        t.frames, t.substeps, t.wallSeconds, outDir);
             for (const std::string& name : capillary::unusedPetscOptions(petsc))
-                fmt::print(stderr, "capillary-run: warning: PETSc option {} was never used "
-                                   "(misspelt? see -help)\n", name);
+                fmt::print(stderr,
+                           "capillary-run: warning: PETSc option {} was never used "
+                           "(misspelt? see -help)\n",
+                           name);
         }
     } catch (const capillary::Error& e) {
         fmt::print(stderr, "capillary-run: error: {}\n", e.what());

@@ -49,14 +49,16 @@ constexpr double kDefaultDt = 1.0 / (24.0 * 10.0);
 capillary::MeshSource::Sequence parseSequence(const std::string& text, double fps) {
     capillary::MeshSource::Sequence q;
     char tail = 0;
-    CAPILLARY_REQUIRE(std::sscanf(text.c_str(), "%d:%d%c", &q.first, &q.last, &tail) == 2, "--sequence",
+    CAPILLARY_REQUIRE(std::sscanf(text.c_str(), "%d:%d%c", &q.first, &q.last, &tail) == 2,
+                      "--sequence",
                       fmt::format("expected FIRST:LAST (two integers), got \"{}\"", text));
     q.fps = fps;
     return q;
 }
 
 // Point velocities forward-differenced over [t, t + dt] (m/s).
-std::vector<openvdb::Vec3d> forwardVelocity(const capillary::ColliderMotion& motion, double t, double dt) {
+std::vector<openvdb::Vec3d> forwardVelocity(const capillary::ColliderMotion& motion, double t,
+                                            double dt) {
     const std::vector<openvdb::Vec3d> p0 = motion.pointsAt(t), p1 = motion.pointsAt(t + dt);
     std::vector<openvdb::Vec3d> v(p0.size());
     for (size_t i = 0; i < v.size(); ++i) v[i] = (p1[i] - p0[i]) / dt;
@@ -73,20 +75,26 @@ int main(int argc, char** argv) {
     bool quiet = false;
     std::string sequence;
     double fps = 24, time = 0, dt = kDefaultDt;
-    app.add_option("MESH", meshPath, "mesh file: .off, .obj, .ply, .stl (with --sequence a printf "
-                                     "pattern with one integer field, head.%04d.obj)")
+    app.add_option("MESH", meshPath,
+                   "mesh file: .off, .obj, .ply, .stl (with --sequence a printf "
+                   "pattern with one integer field, head.%04d.obj)")
         ->required();
-    auto* seqOpt = app.add_option("--sequence", sequence, "FIRST:LAST: MESH is a numbered sequence of frames");
-    app.add_option("--fps", fps, "frames per second of the sequence")->check(CLI::PositiveNumber)->needs(seqOpt);
+    auto* seqOpt =
+        app.add_option("--sequence", sequence, "FIRST:LAST: MESH is a numbered sequence of frames");
+    app.add_option("--fps", fps, "frames per second of the sequence")
+        ->check(CLI::PositiveNumber)
+        ->needs(seqOpt);
     app.add_option("--time", time, "build the collider at T + DT (s)");
     app.add_option("--dt", dt, "forward-difference step DT (s): velocity = (x(T + DT) - x(T)) / DT")
         ->check(CLI::PositiveNumber);
     app.add_option("--dx", dx, "voxel size (m)")->check(CLI::PositiveNumber);
-    app.add_option("--band", band, "band half-width (voxels, >= 1)")->check(CLI::Range(1.0, 1000.0));
+    app.add_option("--band", band, "band half-width (voxels, >= 1)")
+        ->check(CLI::Range(1.0, 1000.0));
     app.add_option("--scale", scale, "world = scale * file + offset")->check(CLI::PositiveNumber);
     app.add_option("--offset", offset, "x,y,z (m)")->delimiter(',')->expected(3);
-    app.add_option("--local-box", localBox, "xmin,ymin,zmin,xmax,ymax,zmax (m): build the band "
-                                            "only near this box (the fluid-local band)")
+    app.add_option("--local-box", localBox,
+                   "xmin,ymin,zmin,xmax,ymax,zmax (m): build the band "
+                   "only near this box (the fluid-local band)")
         ->delimiter(',')
         ->expected(6);
     app.add_option("--out", out, "output .vdb")->required();
@@ -118,24 +126,28 @@ int main(int argc, char** argv) {
                        "capillary-sdf: {}: {} points, {} triangles ({} zero-area faces removed), "
                        "bounds at t = {:.6g} s [{:.4g} {:.4g} {:.4g}]..[{:.4g} {:.4g} {:.4g}] m, "
                        "max point speed {:.4g} m/s, read in {:.2f} s\n",
-                       meshPath, mesh.points.size(), mesh.triangles.size(), mesh.removedZeroAreaFaces,
-                       time + dt, b.min()[0], b.min()[1], b.min()[2], b.max()[0], b.max()[1], b.max()[2],
-                       motion.maxPointSpeed(time, time + dt), tLoad);
+                       meshPath, mesh.points.size(), mesh.triangles.size(),
+                       mesh.removedZeroAreaFaces, time + dt, b.min()[0], b.min()[1], b.min()[2],
+                       b.max()[0], b.max()[1], b.max()[2], motion.maxPointSpeed(time, time + dt),
+                       tLoad);
 
         t0 = std::chrono::steady_clock::now();
         capillary::MeshSdf sdf(std::move(mesh));
         const double tTree = since(t0);
         if (!quiet)
-            fmt::print(stderr, "capillary-sdf: AABB tree in {:.2f} s; mesh is {} ({} border edges)\n", tTree,
-                       sdf.isClosed() ? "closed" : "open", sdf.borderEdges());
+            fmt::print(stderr,
+                       "capillary-sdf: AABB tree in {:.2f} s; mesh is {} ({} border edges)\n",
+                       tTree, sdf.isClosed() ? "closed" : "open", sdf.borderEdges());
 
         auto transform = openvdb::math::Transform::createLinearTransform(dx);
         openvdb::MaskGrid::Ptr where;
         if (!localBox.empty()) {
             where = openvdb::MaskGrid::create();
             where->setTransform(transform->copy());
-            const openvdb::Coord lo = transform->worldToIndexCellCentered({localBox[0], localBox[1], localBox[2]});
-            const openvdb::Coord hi = transform->worldToIndexCellCentered({localBox[3], localBox[4], localBox[5]});
+            const openvdb::Coord lo =
+                transform->worldToIndexCellCentered({localBox[0], localBox[1], localBox[2]});
+            const openvdb::Coord hi =
+                transform->worldToIndexCellCentered({localBox[3], localBox[4], localBox[5]});
             CAPILLARY_REQUIRE(lo[0] <= hi[0] && lo[1] <= hi[1] && lo[2] <= hi[2], "--local-box",
                               "needs min <= max on every axis");
             where->tree().denseFill(openvdb::CoordBBox(lo, hi), true, true);
@@ -147,12 +159,13 @@ int main(int argc, char** argv) {
         openvdb::Vec3fGrid::Ptr velocity = fields.velocity;
         phi->setName("collider");
         if (!quiet)
-            fmt::print(stderr,
-                       "capillary-sdf: band {} voxels at dx {} m: {} active voxels, {} candidate leaves "
-                       "({} skipped), {} queries ({} signed by the winding number), {} rim voxels cut, "
-                       "{:.2f} s\n",
-                       band, dx, stats.activeVoxels, stats.candidateLeaves, stats.skippedLeaves,
-                       stats.queries, stats.windingSigns, stats.rimCutVoxels, stats.seconds);
+            fmt::print(
+                stderr,
+                "capillary-sdf: band {} voxels at dx {} m: {} active voxels, {} candidate leaves "
+                "({} skipped), {} queries ({} signed by the winding number), {} rim voxels cut, "
+                "{:.2f} s\n",
+                band, dx, stats.activeVoxels, stats.candidateLeaves, stats.skippedLeaves,
+                stats.queries, stats.windingSigns, stats.rimCutVoxels, stats.seconds);
 
         velocity->setName("velocity");  // at voxel centres (not staggered), m/s
 

@@ -20,3 +20,16 @@ foreach(area physics mpi cli regression openfoam verify)
     add_subdirectory(${area})
   endif()
 endforeach()
+
+# The sources as .clang-format writes them (label format): `clang-format -i` on the
+# files it names fixes a failure.
+find_program(CAPILLARY_CLANG_FORMAT clang-format)
+if(CAPILLARY_CLANG_FORMAT)
+  file(GLOB_RECURSE _formatted CONFIGURE_DEPENDS
+    ${PROJECT_SOURCE_DIR}/lib/*.h ${PROJECT_SOURCE_DIR}/lib/*.cpp
+    ${PROJECT_SOURCE_DIR}/drivers/*.h ${PROJECT_SOURCE_DIR}/drivers/*.cpp
+    ${PROJECT_SOURCE_DIR}/tests/*.h ${PROJECT_SOURCE_DIR}/tests/*.cpp)
+  add_test(NAME clang_format_current
+    COMMAND ${CAPILLARY_CLANG_FORMAT} --dry-run --Werror ${_formatted})
+  set_tests_properties(clang_format_current PROPERTIES LABELS format TIMEOUT 120)
+endif()

@@ -262,8 +262,10 @@ TEST(Scene, DefaultSceneValidates) {
 }
 
 TEST(Scene, DiagnosticGridsAreChosenByOutputGrids) {
-    EXPECT_TRUE(loadSceneFromString(kFull, "test.yaml", {"output.grids=diagnostic"}).output.diagnosticGrids);
-    EXPECT_FALSE(loadSceneFromString(kFull, "test.yaml", {"output.grids=standard"}).output.diagnosticGrids);
+    EXPECT_TRUE(loadSceneFromString(kFull, "test.yaml", {"output.grids=diagnostic"})
+                    .output.diagnosticGrids);
+    EXPECT_FALSE(
+        loadSceneFromString(kFull, "test.yaml", {"output.grids=standard"}).output.diagnosticGrids);
 }
 
 TEST(Scene, LoadsFromFile) {

@@ -36,18 +36,19 @@ colliders:
 }
 
 TEST(SceneContactAngle, RejectsAnglesOutsideZeroToHundredEighty) {
-    EXPECT_SCENE_ERROR(test::kDomain +
-                           "colliders:\n  - box: {min: [0, 0, 0], max: [1, 0.2, 1], contact_angle: 190}\n",
-                       "test.yaml:3: colliders[0].box.contact_angle", "190");
-    EXPECT_SCENE_ERROR(test::kDomain +
-                           "colliders:\n  - box: {min: [0, 0, 0], max: [1, 0.2, 1], contact_angle: -5}\n",
-                       "test.yaml:3: colliders[0].box.contact_angle", "-5");
+    EXPECT_SCENE_ERROR(
+        test::kDomain +
+            "colliders:\n  - box: {min: [0, 0, 0], max: [1, 0.2, 1], contact_angle: 190}\n",
+        "test.yaml:3: colliders[0].box.contact_angle", "190");
+    EXPECT_SCENE_ERROR(
+        test::kDomain +
+            "colliders:\n  - box: {min: [0, 0, 0], max: [1, 0.2, 1], contact_angle: -5}\n",
+        "test.yaml:3: colliders[0].box.contact_angle", "-5");
     EXPECT_SCENE_ERROR(test::kDomain + "fluid:\n  contact_extrapolation: {depth: 0}\n",
                        "test.yaml:3: fluid.contact_extrapolation.depth", "0");
     EXPECT_SCENE_ERROR(test::kDomain + "fluid:\n  contact_extrapolation: {ghost_offset: -0.1}\n",
                        "test.yaml:3: fluid.contact_extrapolation.ghost_offset", "-0.1");
 }
-
 
 TEST(SceneContactAngle, ReadsRegionsAndTheVertexFile) {
     const Scene s = loadSceneFromString(test::kDomain + R"(colliders:
@@ -70,7 +71,8 @@ TEST(SceneContactAngle, ReadsRegionsAndTheVertexFile) {
     EXPECT_EQ(r[1].shape.kind, ShapeKind::Box);
     EXPECT_EQ(r[1].degrees, 110.0);
     EXPECT_TRUE(s.colliders[0].contactAngleVertices.empty());
-    EXPECT_EQ(s.colliders[1].contactAngleVertices, "cases/face/angles/head.txt");  // relative to the scene
+    EXPECT_EQ(s.colliders[1].contactAngleVertices,
+              "cases/face/angles/head.txt");  // relative to the scene
 }
 
 TEST(SceneContactAngle, RejectsRegionsWithoutTheirAngleOrTheCollidersAngle) {
@@ -78,7 +80,8 @@ TEST(SceneContactAngle, RejectsRegionsWithoutTheirAngleOrTheCollidersAngle) {
   - box: {min: [0, 0, 0], max: [1, 0.2, 1],
           contact_angle_regions: [{sphere: {center: [0, 0, 0], radius: 0.1, contact_angle: 20}}]}
 )",
-                       "colliders[0].box.contact_angle_regions", "expected the collider's contact_angle too");
+                       "colliders[0].box.contact_angle_regions",
+                       "expected the collider's contact_angle too");
     EXPECT_SCENE_ERROR(test::kDomain + R"(colliders:
   - box: {min: [0, 0, 0], max: [1, 0.2, 1], contact_angle: 90,
           contact_angle_regions: [{sphere: {center: [0, 0, 0], radius: 0.1}}]}
@@ -99,8 +102,9 @@ TEST(SceneContactAngle, RejectsRegionsWithoutTheirAngleOrTheCollidersAngle) {
   - box: {min: [0, 0, 0], max: [1, 0.2, 1], contact_angle: 90, contact_angle_vertices: a.txt}
 )",
                        "colliders[0].box", "contact_angle_vertices");
-    EXPECT_SCENE_ERROR(test::kDomain + "colliders:\n  - mesh: {file: head.off, contact_angle_vertices: a.txt}\n",
-                       "colliders[0].mesh.contact_angle_vertices", "expected the collider's contact_angle too");
+    EXPECT_SCENE_ERROR(
+        test::kDomain + "colliders:\n  - mesh: {file: head.off, contact_angle_vertices: a.txt}\n",
+        "colliders[0].mesh.contact_angle_vertices", "expected the collider's contact_angle too");
 }
 
 }  // namespace

@@ -82,9 +82,10 @@ TEST(SceneEmitters, Overrides) {
     EXPECT_EQ(s.fluid.emitters[0].end, 0.5);
     EXPECT_EQ(s.fluid.emitters[1].shape.kind, ShapeKind::Sphere);
     EXPECT_EQ(s.fluid.emitters[1].rate, 2e-6);
-    EXPECT_TRUE(contains(errorOf(yaml, {"fluid.emitters.0.box.rate=0"}),
-                         "test.yaml: --set fluid.emitters.0.box.rate=0: fluid.emitters[0].box.rate: "
-                         "expected a number in (0, inf) m^3/s, found 0"));
+    EXPECT_TRUE(
+        contains(errorOf(yaml, {"fluid.emitters.0.box.rate=0"}),
+                 "test.yaml: --set fluid.emitters.0.box.rate=0: fluid.emitters[0].box.rate: "
+                 "expected a number in (0, inf) m^3/s, found 0"));
 }
 
 TEST(SceneEmitters, SchemaHelpListsTheKeys) {
@@ -104,12 +105,16 @@ TEST(SceneEmitters, SchemaHelpListsTheKeys) {
 }
 
 TEST(SceneEmitters, Errors) {
-    struct Case { std::string yaml, where, what; };
+    struct Case {
+        std::string yaml, where, what;
+    };
     const std::vector<Case> cases = {
         // end before start; the message names the key the user gave.
         {kDomain + kEmitters +
-             "    - box: {min: [0, 0, 0], max: [0.5, 0.5, 0.5], rate: 1e-6, start: 0.5, end: 0.25}\n",
-         "test.yaml:4: fluid.emitters[0].box.end", "expected end >= start, found end 0.25 < start 0.5"},
+             "    - box: {min: [0, 0, 0], max: [0.5, 0.5, 0.5], rate: 1e-6, start: 0.5, end: "
+             "0.25}\n",
+         "test.yaml:4: fluid.emitters[0].box.end",
+         "expected end >= start, found end 0.25 < start 0.5"},
         {kDomain + kEmitters +
              "    - sphere: {center: [0.5, 0.5, 0.5], radius: 0.1, rate: 1e-6,\n"
              "              start: 2e9}\n",
@@ -131,7 +136,8 @@ TEST(SceneEmitters, Errors) {
          "test.yaml:4: fluid.emitters[0].box.rate",
          "missing required key (expected a number in m^3/s: volume of liquid added per second"},
         {kDomain + kEmitters + "    - box: {min: [0, 0, 0], max: [0.5, 0.5, 0.5], rate: -1}\n",
-         "test.yaml:4: fluid.emitters[0].box.rate", "expected a number in (0, inf) m^3/s, found -1"},
+         "test.yaml:4: fluid.emitters[0].box.rate",
+         "expected a number in (0, inf) m^3/s, found -1"},
         {kDomain + kEmitters +
              "    - box: {min: [0, 0, 0], max: [0.5, 0.5, 0.5], rate: 1e-6, end: .inf}\n",
          "test.yaml:4: fluid.emitters[0].box.end", "expected a finite number"},
@@ -154,17 +160,17 @@ TEST(SceneEmitters, Errors) {
         EXPECT_SCENE_ERROR(c.yaml, c.where, c.what);
     }
     // end == start emits nothing but is allowed; so is an emitter half outside the domain.
-    EXPECT_NO_THROW(loadSceneFromString(
-        kDomain + kEmitters +
-            "    - box: {min: [0.5, 0.5, 0.5], max: [1.5, 1.5, 1.5], rate: 1e-6, start: 1, end: 1}\n",
-        "t.yaml"));
+    EXPECT_NO_THROW(loadSceneFromString(kDomain + kEmitters +
+                                            "    - box: {min: [0.5, 0.5, 0.5], max: [1.5, 1.5, "
+                                            "1.5], rate: 1e-6, start: 1, end: 1}\n",
+                                        "t.yaml"));
 }
 
 TEST(SceneEmitters, EmittedVolumeCountsTowardsTheMemoryLimit) {
     // No bodies: 1 m^3/s for 1e6 s at dx = 1 mm is 1e15 cells, far beyond any machine.
-    const std::string m = errorOf(
-        "domain: {min: [0, 0, 0], max: [1, 1, 1], dx: 0.001}\ntime: {end: 1e6}\n" + kEmitters +
-        "    - box: {min: [0, 0, 0], max: [0.5, 0.5, 0.5], rate: 1}\n");
+    const std::string m =
+        errorOf("domain: {min: [0, 0, 0], max: [1, 1, 1], dx: 0.001}\ntime: {end: 1e6}\n" +
+                kEmitters + "    - box: {min: [0, 0, 0], max: [0.5, 0.5, 0.5], rate: 1}\n");
     EXPECT_TRUE(contains(m, "test.yaml:1: domain.dx: the run needs about"));
     // The same emitter for a second: 1e9 cells x 976 B = 909 GiB, too. For 1 ms: 0.9 GiB.
     EXPECT_NO_THROW(loadSceneFromString(

@@ -35,15 +35,16 @@ TEST(SceneErrors, UnknownKeys) {
         {kDomain + "gravty: [0, 0, 0]\n",
          "test.yaml:2:", "unknown key 'gravty' (did you mean 'gravity'?)"},
         {kDomain + "cfl: 1\n", "test.yaml:2:", "unknown key 'cfl' ('cfl' is a key of 'solver')"},
-        {kDomain + "viscosity: 1\n", "test.yaml:2:",
-         "unknown key 'viscosity' ('viscosity' is a key of 'fluid')"},
+        {kDomain + "viscosity: 1\n",
+         "test.yaml:2:", "unknown key 'viscosity' ('viscosity' is a key of 'fluid')"},
         {kDomain + "colour: red\n", "test.yaml:2:",
          "unknown key 'colour'; expected one of: domain, time, gravity, fluid, colliders, "
          "solver, output"},
-        {kDomain + "colliders:\n  - box: {min: [0, 0, 0], max: [1, 1, 1], roughness: {multiplier: 10}}\n",
+        {kDomain +
+             "colliders:\n  - box: {min: [0, 0, 0], max: [1, 1, 1], roughness: {multiplier: 10}}\n",
          "test.yaml:3:", "unknown key 'colliders[0].box.roughness.multiplier'"},
-        {"domain: {min: [0, 0, 0], max: [1, 1, 1], dx: 0.1, walls: sticky}\n", "test.yaml:1:",
-         "domain.walls"},
+        {"domain: {min: [0, 0, 0], max: [1, 1, 1], dx: 0.1, walls: sticky}\n",
+         "test.yaml:1:", "domain.walls"},
         {kDomain + "output: {grids: everything}\n", "test.yaml:2:", "output.grids"},
         {kDomain + kBodies + "    - sphere: {center: [0.5, 0.5, 0.5], radius: 0.1, colour: red}\n",
          "test.yaml:4:", "unknown key 'fluid.bodies[0].sphere.colour'"},
@@ -117,8 +118,8 @@ TEST(SceneErrors, ValuesOutOfRange) {
         {kDomain + "solver: {flip_ratio: 1.5}\n", "test.yaml:2: solver.flip_ratio",
          "expected a number in [0, 1]"},
         {kDomain + "solver: {flip_ratio: -0.1}\n", "test.yaml:2: solver.flip_ratio", "found -0.1"},
-        {kDomain + "fluid: {curvature: {fit_radius: 5}}\n", "test.yaml:2: fluid.curvature.fit_radius",
-         "found 5"},
+        {kDomain + "fluid: {curvature: {fit_radius: 5}}\n",
+         "test.yaml:2: fluid.curvature.fit_radius", "found 5"},
         {kDomain + "solver:\n  max_particles_per_cell: 16\n  min_particles_per_cell: 20\n",
          "test.yaml:4: solver.min_particles_per_cell",
          "expected min_particles_per_cell <= max_particles_per_cell, found 20 > 16"},
@@ -186,7 +187,8 @@ TEST(SceneErrors, ListElementsNeedExactlyOneShapeKey) {
          "test.yaml:4: fluid.bodies[0]",
          "expected exactly one shape key (box | sphere), found box, sphere"},
         {kDomain + "colliders:\n  - sphere\n", "test.yaml:3: colliders[0]",
-         "expected a map with exactly one shape key (box | sphere | half_space | mesh), found 'sphere'"},
+         "expected a map with exactly one shape key (box | sphere | half_space | mesh), found "
+         "'sphere'"},
     });
 }
 

@@ -21,7 +21,8 @@ Scene load(const std::string& colliders, const std::string& source = "scenes/a/s
 }
 
 TEST(SceneMeshes, StaticMeshDefaultsAndPathRelativeToTheScene) {
-    const Scene s = load("  - mesh: {file: ../meshes/head.off, scale: 0.0138, offset: [0.1, 0.2, 0.3]}\n");
+    const Scene s =
+        load("  - mesh: {file: ../meshes/head.off, scale: 0.0138, offset: [0.1, 0.2, 0.3]}\n");
     ASSERT_EQ(s.colliders.size(), 1u);
     const Collider& c = s.colliders[0];
     EXPECT_TRUE(c.isMesh);
@@ -37,7 +38,8 @@ TEST(SceneMeshes, StaticMeshDefaultsAndPathRelativeToTheScene) {
 }
 
 TEST(SceneMeshes, SequenceAndKeyframes) {
-    const Scene a = load("  - mesh: {file: 'head.%04d.obj', sequence: {first: 3, last: 9, fps: 30}}\n");
+    const Scene a =
+        load("  - mesh: {file: 'head.%04d.obj', sequence: {first: 3, last: 9, fps: 30}}\n");
     EXPECT_TRUE(a.colliders[0].mesh.isSequence);
     EXPECT_EQ(a.colliders[0].mesh.sequence.first, 3);
     EXPECT_EQ(a.colliders[0].mesh.sequence.last, 9);
@@ -45,7 +47,8 @@ TEST(SceneMeshes, SequenceAndKeyframes) {
     const Scene b = load(
         "  - mesh:\n      file: box.off\n      pivot: [1, 2, 3]\n      keyframes:\n"
         "        - {time: 0}\n"
-        "        - {time: 0.5, translation: [0.1, 0, 0], rotation_axis: [0, 2, 0], rotation_degrees: 90}\n");
+        "        - {time: 0.5, translation: [0.1, 0, 0], rotation_axis: [0, 2, 0], "
+        "rotation_degrees: 90}\n");
     const MeshSource& m = b.colliders[0].mesh;
     ASSERT_EQ(m.keyframes.size(), 2u);
     EXPECT_DOUBLE_EQ(m.keyframes[1].time, 0.5);
@@ -62,7 +65,8 @@ TEST(SceneMeshes, BadMeshKeysNameTheKey) {
     };
     EXPECT_TRUE(test::contains(error("  - mesh: {scale: 2}\n"),
                                "colliders[0].mesh.file: missing required key"));
-    EXPECT_TRUE(test::contains(error("  - mesh: {file: a.obj, scale: 0}\n"), "colliders[0].mesh.scale"));
+    EXPECT_TRUE(
+        test::contains(error("  - mesh: {file: a.obj, scale: 0}\n"), "colliders[0].mesh.scale"));
     EXPECT_TRUE(test::contains(error("  - mesh: {file: a.obj, sequence: {first: 4, last: 2}}\n"),
                                "colliders[0].mesh.sequence.last: expected last >= first"));
     EXPECT_TRUE(test::contains(error("  - mesh: {file: a.obj, sequence: {first: 4}}\n"),
@@ -70,8 +74,9 @@ TEST(SceneMeshes, BadMeshKeysNameTheKey) {
     EXPECT_TRUE(test::contains(
         error("  - mesh: {file: a.obj, sequence: {first: 1, last: 2}, keyframes: [{time: 0}]}\n"),
         "expected either a sequence or keyframes"));
-    EXPECT_TRUE(test::contains(error("  - mesh: {file: a.obj, keyframes: [{time: 1}, {time: 1}]}\n"),
-                               "colliders[0].mesh.keyframes[1].time: expected keyframe times to increase"));
+    EXPECT_TRUE(
+        test::contains(error("  - mesh: {file: a.obj, keyframes: [{time: 1}, {time: 1}]}\n"),
+                       "colliders[0].mesh.keyframes[1].time: expected keyframe times to increase"));
     EXPECT_TRUE(test::contains(
         error("  - mesh: {file: a.obj, keyframes: [{time: 0, rotation_axis: [0, 0, 0]}]}\n"),
         "colliders[0].mesh.keyframes[0].rotation_axis: expected a non-zero axis"));

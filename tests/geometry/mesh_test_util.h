@@ -25,7 +25,8 @@ using Tri = std::array<uint32_t, 3>;
 inline std::string meshPath(const std::string& name) {
     const std::string p = std::string(CAPILLARY_MESH_DIR) + "/" + name;
     if (!std::filesystem::exists(p))
-        ADD_FAILURE() << p << " is missing: run scripts/setup.sh (it extracts libcgal-demo's meshes)";
+        ADD_FAILURE() << p
+                      << " is missing: run scripts/setup.sh (it extracts libcgal-demo's meshes)";
     return p;
 }
 
@@ -42,7 +43,8 @@ inline std::string writeText(const std::string& name, const std::string& text) {
     return p;
 }
 
-inline std::string writeOff(const std::string& name, const std::vector<Vec3d>& v, const std::vector<Tri>& f) {
+inline std::string writeOff(const std::string& name, const std::vector<Vec3d>& v,
+                            const std::vector<Tri>& f) {
     const std::string p = tempPath(name);
     std::ofstream o(p);
     o.precision(17);
@@ -53,7 +55,8 @@ inline std::string writeOff(const std::string& name, const std::vector<Vec3d>& v
 }
 
 // Wavefront OBJ (1-based corner indices).
-inline std::string writeObj(const std::string& name, const std::vector<Vec3d>& v, const std::vector<Tri>& f) {
+inline std::string writeObj(const std::string& name, const std::vector<Vec3d>& v,
+                            const std::vector<Tri>& f) {
     const std::string p = tempPath(name);
     std::ofstream o(p);
     o.precision(17);
@@ -72,7 +75,8 @@ inline std::string frameName(const std::string& pattern, int frame) {
 // Writes frames[i] as frame first + i of `pattern` (a name in the temp directory, e.g.
 // "ball.%04d.off"; the extension picks OFF or OBJ) with the faces f; returns the full
 // pattern path.
-inline std::string writeSequence(const std::string& pattern, int first, const std::vector<std::vector<Vec3d>>& frames,
+inline std::string writeSequence(const std::string& pattern, int first,
+                                 const std::vector<std::vector<Vec3d>>& frames,
                                  const std::vector<Tri>& f) {
     const bool obj = pattern.size() > 4 && pattern.substr(pattern.size() - 4) == ".obj";
     for (size_t i = 0; i < frames.size(); ++i) {
@@ -94,14 +98,15 @@ inline void boxMesh(const Vec3d& lo, const Vec3d& hi, std::vector<Vec3d>& v, std
 
 // Icosahedron subdivided `levels` times (20·4^levels faces), vertices on the sphere of
 // radius r about c, faces counter-clockwise seen from outside.
-inline void icosphere(int levels, double r, const Vec3d& c, std::vector<Vec3d>& v, std::vector<Tri>& f) {
+inline void icosphere(int levels, double r, const Vec3d& c, std::vector<Vec3d>& v,
+                      std::vector<Tri>& f) {
     const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-    v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-         {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+    v = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+         {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
     for (auto& x : v) x.normalize();
-    f = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-         {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
-         {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+    f = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+         {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+         {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
     for (int l = 0; l < levels; ++l) {
         std::map<std::pair<uint32_t, uint32_t>, uint32_t> mid;
         auto m = [&](uint32_t a, uint32_t b) {

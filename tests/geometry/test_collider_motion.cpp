@@ -45,7 +45,8 @@ const std::string kName = "colliders[0].mesh";
 
 using meshtest::errorOf;
 
-#define EXPECT_HAS(msg, part) EXPECT_NE((msg).find(part), std::string::npos) << "missing \"" << (part) << "\""
+#define EXPECT_HAS(msg, part) \
+    EXPECT_NE((msg).find(part), std::string::npos) << "missing \"" << (part) << "\""
 
 struct Ball {
     std::vector<Vec3d> v;
@@ -100,10 +101,11 @@ Vec3d rodrigues(const Vec3d& axis, double degrees, const Vec3d& v) {
     return v * std::cos(th) + a.cross(v) * std::sin(th) + a * a.dot(v) * (1 - std::cos(th));
 }
 
-std::vector<Vec3d> rigidPose(const std::vector<Vec3d>& rest, const Vec3d& pivot, const Vec3d& axis, double degrees,
-                             const Vec3d& translation) {
+std::vector<Vec3d> rigidPose(const std::vector<Vec3d>& rest, const Vec3d& pivot, const Vec3d& axis,
+                             double degrees, const Vec3d& translation) {
     std::vector<Vec3d> p(rest.size());
-    for (size_t i = 0; i < rest.size(); ++i) p[i] = rodrigues(axis, degrees, rest[i] - pivot) + pivot + translation;
+    for (size_t i = 0; i < rest.size(); ++i)
+        p[i] = rodrigues(axis, degrees, rest[i] - pivot) + pivot + translation;
     return p;
 }
 
@@ -122,7 +124,8 @@ struct MovingBand {
     capillary::BandStats stats;
 };
 
-MovingBand movingBand(const ColliderMotion& m, double t, double dt, const openvdb::math::Transform& xform) {
+MovingBand movingBand(const ColliderMotion& m, double t, double dt,
+                      const openvdb::math::Transform& xform) {
     MovingBand b;
     b.sdf = std::make_unique<capillary::MeshSdf>(m.meshAt(t + dt));
     const auto pv = forwardVelocity(m, t, dt);
@@ -165,22 +168,23 @@ TEST(ColliderMotion, StaticMeshIsTheLoadedMesh) {
 TEST(ColliderMotion, SequencePointsAreLinearBetweenFramesAndHoldOutside) {
     const double fps = 24;
     const Ball b = ball(2, 0.05, Vec3d(0.01, 0.02, 0.03));
-    const std::vector<Vec3d> d{{0, 0, 0}, {0.01, 0, 0}, {0.01, 0.02, -0.005}};  // frame displacements, m
+    const std::vector<Vec3d> d{
+        {0, 0, 0}, {0.01, 0, 0}, {0.01, 0.02, -0.005}};  // frame displacements, m
     for (const std::string ext : {"obj", "off"}) {
-        const std::string pattern = meshtest::writeSequence("motion-linear." + ext + ".%04d." + ext, 7,
-                                                            {translated(b.v, d[0]), translated(b.v, d[1]),
-                                                             translated(b.v, d[2])},
-                                                            b.f);
+        const std::string pattern = meshtest::writeSequence(
+            "motion-linear." + ext + ".%04d." + ext, 7,
+            {translated(b.v, d[0]), translated(b.v, d[1]), translated(b.v, d[2])}, b.f);
         const ColliderMotion m(sequenceSource(pattern, 7, 9, fps), kName);
         std::vector<std::vector<Vec3d>> F;
-        for (int k = 7; k <= 9; ++k) F.push_back(capillary::loadTriangleMesh(meshtest::frameName(pattern, k)).points);
+        for (int k = 7; k <= 9; ++k)
+            F.push_back(capillary::loadTriangleMesh(meshtest::frameName(pattern, k)).points);
         EXPECT_FALSE(m.isStatic());
         EXPECT_EQ(m.mesh().points, F[0]);
         const double e1 = maxDistance(m.pointsAt(0.5 / fps), blend(F[0], F[1], 0.5));
         const double e2 = maxDistance(m.pointsAt(1.25 / fps), blend(F[1], F[2], 0.25));
         const double e3 = maxDistance(m.pointsAt(1.0 / fps), F[1]);
-        std::printf("  %s: |pointsAt - linear blend| at 0.5, 1.25, 1 frames: %.3g %.3g %.3g m\n", ext.c_str(), e1,
-                    e2, e3);
+        std::printf("  %s: |pointsAt - linear blend| at 0.5, 1.25, 1 frames: %.3g %.3g %.3g m\n",
+                    ext.c_str(), e1, e2, e3);
         EXPECT_LE(e1, 1e-12);
         EXPECT_LE(e2, 1e-12);
         EXPECT_LE(e3, 1e-12);
@@ -190,9 +194,10 @@ TEST(ColliderMotion, SequencePointsAreLinearBetweenFramesAndHoldOutside) {
         EXPECT_EQ(m.meshAt(0.3 / fps).triangles, m.mesh().triangles);
         // Exact speeds: |Δx| per frame interval times fps.
         const double v01 = d[1].length() * fps, v12 = (d[2] - d[1]).length() * fps;
-        std::printf("  %s: maxPointSpeed frame 0-1 %.12g (exact %.12g), 0-2 %.12g (exact %.12g) m/s\n",
-                    ext.c_str(), m.maxPointSpeed(0, 0.5 / fps), v01, m.maxPointSpeed(0, 2 / fps),
-                    std::max(v01, v12));
+        std::printf(
+            "  %s: maxPointSpeed frame 0-1 %.12g (exact %.12g), 0-2 %.12g (exact %.12g) m/s\n",
+            ext.c_str(), m.maxPointSpeed(0, 0.5 / fps), v01, m.maxPointSpeed(0, 2 / fps),
+            std::max(v01, v12));
         EXPECT_NEAR(m.maxPointSpeed(0, 0.5 / fps), v01, 1e-9 * v01);
         EXPECT_NEAR(m.maxPointSpeed(0.2 / fps, 0.2 / fps), v01, 1e-9 * v01);
         EXPECT_NEAR(m.maxPointSpeed(1.5 / fps, 1.7 / fps), v12, 1e-9 * v12);
@@ -211,7 +216,8 @@ TEST(ColliderMotion, BandVelocityOfTranslatingSphereIsTheTranslationVelocity) {
 
     const std::string pattern = meshtest::writeSequence(
         "motion-translate.%02d.off", 0,
-        {translated(b.v, u * 0.0), translated(b.v, u * (1 / fps)), translated(b.v, u * (2 / fps))}, b.f);
+        {translated(b.v, u * 0.0), translated(b.v, u * (1 / fps)), translated(b.v, u * (2 / fps))},
+        b.f);
     MeshSource rigid;
     rigid.file = meshtest::frameName(pattern, 0);
     rigid.keyframes = {key(0, Vec3d(0.0), Vec3d(0, 0, 1), 0), key(1, u, Vec3d(0, 0, 1), 0)};
@@ -225,7 +231,8 @@ TEST(ColliderMotion, BandVelocityOfTranslatingSphereIsTheTranslationVelocity) {
         const auto plain = band.sdf->buildBand(*xform, 3.0);
         int64_t differ = 0;
         auto pacc = plain->getConstAccessor();
-        for (auto it = band.phi->cbeginValueOn(); it; ++it) differ += pacc.getValue(it.getCoord()) != *it;
+        for (auto it = band.phi->cbeginValueOn(); it; ++it)
+            differ += pacc.getValue(it.getCoord()) != *it;
         EXPECT_EQ(differ, 0);
         EXPECT_EQ(plain->activeVoxelCount(), band.phi->activeVoxelCount());
 
@@ -233,8 +240,8 @@ TEST(ColliderMotion, BandVelocityOfTranslatingSphereIsTheTranslationVelocity) {
         for (auto it = band.velocity->cbeginValueOn(); it; ++it)
             maxRel = std::max(maxRel, (Vec3d(*it) - u).length() / u.length());
         std::printf("  %s: %lld active voxels, max |v - u| / |u| = %.3g (tolerance 1e-5), %.3f s\n",
-                    m == &sequence ? "sequence" : "keyframes", (long long)band.stats.activeVoxels, maxRel,
-                    band.stats.seconds);
+                    m == &sequence ? "sequence" : "keyframes", (long long)band.stats.activeVoxels,
+                    maxRel, band.stats.seconds);
         EXPECT_GT(band.stats.activeVoxels, 50000);
         EXPECT_LE(maxRel, 1e-5);
 
@@ -242,7 +249,8 @@ TEST(ColliderMotion, BandVelocityOfTranslatingSphereIsTheTranslationVelocity) {
         // equal to the full band's there.
         auto where = openvdb::MaskGrid::create();
         where->setTransform(xform->copy());
-        where->tree().denseFill(openvdb::CoordBBox(openvdb::Coord(25, -5, -5), openvdb::Coord(35, 5, 5)), true, true);
+        where->tree().denseFill(
+            openvdb::CoordBBox(openvdb::Coord(25, -5, -5), openvdb::Coord(35, 5, 5)), true, true);
         MovingBand local;
         const auto pv = forwardVelocity(*m, t, dt);
         capillary::SurfaceFields f;
@@ -252,7 +260,8 @@ TEST(ColliderMotion, BandVelocityOfTranslatingSphereIsTheTranslationVelocity) {
         expectSameActiveVoxels(local);
         auto vacc = band.velocity->getConstAccessor();
         int64_t localDiffer = 0;
-        for (auto it = local.velocity->cbeginValueOn(); it; ++it) localDiffer += vacc.getValue(it.getCoord()) != *it;
+        for (auto it = local.velocity->cbeginValueOn(); it; ++it)
+            localDiffer += vacc.getValue(it.getCoord()) != *it;
         EXPECT_GT(local.stats.activeVoxels, 0);
         EXPECT_LT(local.stats.activeVoxels, band.stats.activeVoxels / 10);
         EXPECT_EQ(localDiffer, 0);
@@ -263,7 +272,7 @@ TEST(ColliderMotion, BandVelocityOfRotatingSphereIsOmegaCrossR) {
     openvdb::initialize();
     const double dx = 1e-3, dt = 1.0 / 240, t = 0.4;
     const Vec3d axis = Vec3d(1, 2, 2) / 3.0, pivot(0.002, -0.001, 0.0005);
-    const Vec3d omega = axis * (M_PI / 2);  // 90° in 1 s
+    const Vec3d omega = axis * (M_PI / 2);               // 90° in 1 s
     const Ball b = ball(3, 0.03, Vec3d(0.03, 0.01, 0));  // orbits the pivot
     MeshSource s;
     s.file = meshtest::writeOff("motion-rotate.off", b.v, b.f);
@@ -277,22 +286,26 @@ TEST(ColliderMotion, BandVelocityOfRotatingSphereIsOmegaCrossR) {
     const double w = omega.length(), delta = w * dt;
     double maxErr = 0, maxRatio = 0, maxDiscrete = 0, maxExpected = 0;
     for (auto it = band.velocity->cbeginValueOn(); it; ++it) {
-        const capillary::ClosestPoint c = band.sdf->closestPoint(xform->indexToWorld(it.getCoord()));
+        const capillary::ClosestPoint c =
+            band.sdf->closestPoint(xform->indexToWorld(it.getCoord()));
         const Vec3d r = c.point - pivot, rPerp = r - axis * axis.dot(r);
         const Vec3d exact = omega.cross(r);
-        const Vec3d discrete = (std::sin(delta) * axis.cross(r) + (1 - std::cos(delta)) * rPerp) / dt;
+        const Vec3d discrete =
+            (std::sin(delta) * axis.cross(r) + (1 - std::cos(delta)) * rPerp) / dt;
         const Vec3d v(*it);
         const double err = (v - exact).length();
-        const double bound = 0.5 * w * w * rPerp.length() * dt * (1 + delta) + 1e-6 * exact.length();
+        const double bound =
+            0.5 * w * w * rPerp.length() * dt * (1 + delta) + 1e-6 * exact.length();
         maxErr = std::max(maxErr, err);
         maxRatio = std::max(maxRatio, err / bound);
         maxExpected = std::max(maxExpected, 0.5 * w * w * rPerp.length() * dt);
         maxDiscrete = std::max(maxDiscrete, (v - discrete).length() / discrete.length());
     }
-    std::printf("  rotation |w| = %.4f rad/s, dt = %.4g s: %lld active voxels; max |v - w x r| = %.3g m/s "
-                "(forward-difference term 0.5 |w|^2 |r_perp| dt up to %.3g), max error / bound = %.4f; "
-                "max |v - discrete| / |discrete| = %.3g (tolerance 1e-5)\n",
-                w, dt, (long long)band.stats.activeVoxels, maxErr, maxExpected, maxRatio, maxDiscrete);
+    std::printf(
+        "  rotation |w| = %.4f rad/s, dt = %.4g s: %lld active voxels; max |v - w x r| = %.3g m/s "
+        "(forward-difference term 0.5 |w|^2 |r_perp| dt up to %.3g), max error / bound = %.4f; "
+        "max |v - discrete| / |discrete| = %.3g (tolerance 1e-5)\n",
+        w, dt, (long long)band.stats.activeVoxels, maxErr, maxExpected, maxRatio, maxDiscrete);
     EXPECT_LE(maxRatio, 1.0);
     EXPECT_LE(maxDiscrete, 1e-5);
 
@@ -310,7 +323,8 @@ TEST(ColliderMotion, BandVelocityOfRotatingSphereIsOmegaCrossR) {
     EXPECT_TRUE(vel1->tree().hasSameTopology(band.velocity->tree()));
     int64_t differ = 0;
     auto acc1 = vel1->getConstAccessor();
-    for (auto it = band.velocity->cbeginValueOn(); it; ++it) differ += acc1.getValue(it.getCoord()) != *it;
+    for (auto it = band.velocity->cbeginValueOn(); it; ++it)
+        differ += acc1.getValue(it.getCoord()) != *it;
     EXPECT_EQ(differ, 0);
 }
 
@@ -320,21 +334,26 @@ TEST(ColliderMotion, SlerpKeyframesHitTheExpectedPoses) {
     MeshSource s;
     s.file = meshtest::writeOff("motion-slerp.off", b.v, b.f);
     s.pivot = {pivot[0], pivot[1], pivot[2]};
-    s.keyframes = {key(0, Vec3d(0.0), z, 0), key(1, Vec3d(0.1, 0, 0), z, 90), key(3, Vec3d(0.1, 0, 0.2), x, 90)};
+    s.keyframes = {key(0, Vec3d(0.0), z, 0), key(1, Vec3d(0.1, 0, 0), z, 90),
+                   key(3, Vec3d(0.1, 0, 0.2), x, 90)};
     const ColliderMotion m(s, kName);
     const auto& rest = m.mesh().points;
     EXPECT_FALSE(m.isStatic());
 
     const double e90 = maxDistance(m.pointsAt(1), rigidPose(rest, pivot, z, 90, Vec3d(0.1, 0, 0)));
-    const double e45 = maxDistance(m.pointsAt(0.5), rigidPose(rest, pivot, z, 45, Vec3d(0.05, 0, 0)));
-    const double ex90 = maxDistance(m.pointsAt(3), rigidPose(rest, pivot, x, 90, Vec3d(0.1, 0, 0.2)));
+    const double e45 =
+        maxDistance(m.pointsAt(0.5), rigidPose(rest, pivot, z, 45, Vec3d(0.05, 0, 0)));
+    const double ex90 =
+        maxDistance(m.pointsAt(3), rigidPose(rest, pivot, x, 90, Vec3d(0.1, 0, 0.2)));
     // Halfway from 90° about z to 90° about x: 2·acos(√(2/3)) = 70.53° about (1, 0, 1)/√2.
     const double midDegrees = 2 * std::acos(std::sqrt(2.0 / 3.0)) * 180 / M_PI;
-    const double eMid = maxDistance(m.pointsAt(2), rigidPose(rest, pivot, Vec3d(1, 0, 1), midDegrees,
-                                                             Vec3d(0.1, 0, 0.1)));
-    std::printf("  pose errors: 90 deg about z %.3g m, 45 deg %.3g m, 90 deg about x %.3g m, slerp midpoint "
-                "(%.4f deg about (1,0,1)) %.3g m\n",
-                e90, e45, ex90, midDegrees, eMid);
+    const double eMid = maxDistance(
+        m.pointsAt(2), rigidPose(rest, pivot, Vec3d(1, 0, 1), midDegrees, Vec3d(0.1, 0, 0.1)));
+    std::printf(
+        "  pose errors: 90 deg about z %.3g m, 45 deg %.3g m, 90 deg about x %.3g m, slerp "
+        "midpoint "
+        "(%.4f deg about (1,0,1)) %.3g m\n",
+        e90, e45, ex90, midDegrees, eMid);
     EXPECT_LE(e90, 1e-12);
     EXPECT_LE(e45, 1e-12);
     EXPECT_LE(ex90, 1e-12);
@@ -354,7 +373,8 @@ TEST(ColliderMotion, SlerpKeyframesHitTheExpectedPoses) {
     // Speed: a pure rotation's is |ω|·(largest distance from the axis), and no sampled
     // speed exceeds a bound.
     double radius = 0;
-    for (const auto& p : rest) radius = std::max(radius, Vec3d(p[0] - pivot[0], p[1] - pivot[1], 0).length());
+    for (const auto& p : rest)
+        radius = std::max(radius, Vec3d(p[0] - pivot[0], p[1] - pivot[1], 0).length());
     const double expected = 1.5 * M_PI * radius;
     EXPECT_NEAR(turn.maxPointSpeed(0.2, 0.3), expected, 1e-9 * expected);
     double sampledTurn = 0, sampledMoving = 0;
@@ -362,11 +382,15 @@ TEST(ColliderMotion, SlerpKeyframesHitTheExpectedPoses) {
     for (int i = 0; i < n; ++i) {
         const double t0 = 3.0 * i / n, t1 = 3.0 * (i + 1) / n;
         sampledTurn =
-            std::max(sampledTurn, maxDistance(turn.pointsAt(t0 / 3), turn.pointsAt(t1 / 3)) / ((t1 - t0) / 3));
-        sampledMoving = std::max(sampledMoving, maxDistance(m.pointsAt(t0), m.pointsAt(t1)) / (t1 - t0));
+            std::max(sampledTurn,
+                     maxDistance(turn.pointsAt(t0 / 3), turn.pointsAt(t1 / 3)) / ((t1 - t0) / 3));
+        sampledMoving =
+            std::max(sampledMoving, maxDistance(m.pointsAt(t0), m.pointsAt(t1)) / (t1 - t0));
     }
-    std::printf("  maxPointSpeed: pure rotation %.6g m/s (sampled %.6g), keyframes 0-3 s %.6g (sampled %.6g)\n",
-                turn.maxPointSpeed(0, 1), sampledTurn, m.maxPointSpeed(0, 3), sampledMoving);
+    std::printf(
+        "  maxPointSpeed: pure rotation %.6g m/s (sampled %.6g), keyframes 0-3 s %.6g (sampled "
+        "%.6g)\n",
+        turn.maxPointSpeed(0, 1), sampledTurn, m.maxPointSpeed(0, 3), sampledMoving);
     EXPECT_GE(turn.maxPointSpeed(0, 1), sampledTurn);
     EXPECT_GE(sampledTurn, (1 - 1e-6) * turn.maxPointSpeed(0, 1));  // chord / arc = 1 − O(δ²)
     EXPECT_GE(m.maxPointSpeed(0, 3), sampledMoving);
@@ -377,9 +401,11 @@ TEST(ColliderMotion, SlerpKeyframesHitTheExpectedPoses) {
     const ColliderMotion tilt(tiltSource, kName);
     double sampledTilt = 0;
     for (int i = 0; i < n; ++i)
-        sampledTilt = std::max(sampledTilt,
-                               maxDistance(tilt.pointsAt(double(i) / n), tilt.pointsAt(double(i + 1) / n)) * n);
-    std::printf("  maxPointSpeed: z to x slerp %.9g m/s (sampled %.9g)\n", tilt.maxPointSpeed(0, 1), sampledTilt);
+        sampledTilt = std::max(
+            sampledTilt,
+            maxDistance(tilt.pointsAt(double(i) / n), tilt.pointsAt(double(i + 1) / n)) * n);
+    std::printf("  maxPointSpeed: z to x slerp %.9g m/s (sampled %.9g)\n", tilt.maxPointSpeed(0, 1),
+                sampledTilt);
     EXPECT_GE(tilt.maxPointSpeed(0, 1), sampledTilt);
     EXPECT_GE(sampledTilt, (1 - 1e-6) * tilt.maxPointSpeed(0, 1));
     EXPECT_EQ(m.maxPointSpeed(3, 4), 0.0);
@@ -393,8 +419,10 @@ TEST(ColliderMotion, TopologyChangesAndMissingFramesAreErrorsNamingFileAndFrame)
     {
         std::vector<Vec3d> extra = moved;
         extra.push_back(Vec3d(1, 1, 1));
-        const std::string p = meshtest::writeSequence("motion-points.%d.off", 0, {b.v, extra, moved}, b.f);
-        const std::string msg = errorOf([&] { ColliderMotion(sequenceSource(p, 0, 2, 24), kName); });
+        const std::string p =
+            meshtest::writeSequence("motion-points.%d.off", 0, {b.v, extra, moved}, b.f);
+        const std::string msg =
+            errorOf([&] { ColliderMotion(sequenceSource(p, 0, 2, 24), kName); });
         EXPECT_HAS(msg, kName);
         EXPECT_HAS(msg, meshtest::frameName(p, 1) + " (frame 1)");
         EXPECT_HAS(msg, "43 points, the first frame has 42");
@@ -417,7 +445,8 @@ TEST(ColliderMotion, TopologyChangesAndMissingFramesAreErrorsNamingFileAndFrame)
         flipped[j] = {d, bb, c};
         const std::string p = meshtest::writeSequence("motion-flip.%d.off", 0, {b.v, moved}, b.f);
         meshtest::writeOff(meshtest::frameName("motion-flip.%d.off", 2), moved, flipped);
-        const std::string msg = errorOf([&] { ColliderMotion(sequenceSource(p, 0, 2, 24), kName); });
+        const std::string msg =
+            errorOf([&] { ColliderMotion(sequenceSource(p, 0, 2, 24), kName); });
         EXPECT_HAS(msg, meshtest::frameName(p, 2) + " (frame 2)");
         EXPECT_HAS(msg, "triangle 0 ");
         EXPECT_HAS(msg, "the first frame's is");
@@ -428,16 +457,19 @@ TEST(ColliderMotion, TopologyChangesAndMissingFramesAreErrorsNamingFileAndFrame)
         const auto t0 = b.f[0];
         flat[t0[0]] = 0.5 * (flat[t0[1]] + flat[t0[2]]);
         const std::string p = meshtest::writeSequence("motion-flat.%d.off", 0, {b.v, flat}, b.f);
-        const std::string msg = errorOf([&] { ColliderMotion(sequenceSource(p, 0, 1, 24), kName); });
+        const std::string msg =
+            errorOf([&] { ColliderMotion(sequenceSource(p, 0, 1, 24), kName); });
         EXPECT_HAS(msg, meshtest::frameName(p, 1) + " (frame 1)");
         EXPECT_HAS(msg, "79 triangles, the first frame has 80");
         EXPECT_HAS(msg, "zero-area face removal differs");
     }
     // A missing frame.
     {
-        const std::string p = meshtest::writeSequence("motion-missing.%03d.off", 4, {b.v, moved}, b.f);
+        const std::string p =
+            meshtest::writeSequence("motion-missing.%03d.off", 4, {b.v, moved}, b.f);
         std::filesystem::remove(meshtest::frameName(p, 6));
-        const std::string msg = errorOf([&] { ColliderMotion(sequenceSource(p, 4, 6, 24), kName); });
+        const std::string msg =
+            errorOf([&] { ColliderMotion(sequenceSource(p, 4, 6, 24), kName); });
         EXPECT_HAS(msg, kName);
         EXPECT_HAS(msg, meshtest::frameName(p, 6) + " (frame 6)");
         EXPECT_HAS(msg, "no such file");
@@ -467,15 +499,17 @@ TEST(ColliderMotion, BadKeyframesAndPatternsAreErrors) {
 
     // Patterns: exactly one integer field.
     const std::string p = meshtest::writeSequence("motion-pattern.%d.off", 0, {b.v, b.v}, b.f);
-    for (const std::string bad : {"motion-pattern.off", "motion.%d.%d.off", "motion.%s.off", "motion.%ld.off",
-                                  "motion.%"}) {
+    for (const std::string bad : {"motion-pattern.off", "motion.%d.%d.off", "motion.%s.off",
+                                  "motion.%ld.off", "motion.%"}) {
         msg = errorOf([&] { ColliderMotion(sequenceSource(bad, 0, 1, 24), kName); });
         EXPECT_HAS(msg, kName);
         EXPECT_HAS(msg, "\"" + bad + "\"");
     }
-    EXPECT_HAS(errorOf([&] { ColliderMotion(sequenceSource("motion-pattern.off", 0, 1, 24), kName); }),
-               "0 integer fields");
-    EXPECT_HAS(errorOf([&] { ColliderMotion(sequenceSource(p, 1, 0, 24), kName); }), "before the first");
+    EXPECT_HAS(
+        errorOf([&] { ColliderMotion(sequenceSource("motion-pattern.off", 0, 1, 24), kName); }),
+        "0 integer fields");
+    EXPECT_HAS(errorOf([&] { ColliderMotion(sequenceSource(p, 1, 0, 24), kName); }),
+               "before the first");
     EXPECT_HAS(errorOf([&] { ColliderMotion(sequenceSource(p, 0, 1, 0), kName); }), "fps");
     MeshSource both = sequenceSource(p, 0, 1, 24);
     both.keyframes = {key(0, Vec3d(0.0), z, 0)};

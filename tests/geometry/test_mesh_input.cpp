@@ -27,7 +27,8 @@ TEST(MeshInput, MissingAndGarbageFilesAreErrorsNamingTheFile) {
     std::filesystem::remove(missing);
     EXPECT_NE(errorOf([&] { loadTriangleMesh(missing); }).find(missing), std::string::npos);
 
-    const std::string garbage = meshtest::writeText("garbage.off", "this is not a mesh\n\x01\x02 3 4 five\n");
+    const std::string garbage =
+        meshtest::writeText("garbage.off", "this is not a mesh\n\x01\x02 3 4 five\n");
     const std::string msg = errorOf([&] { loadTriangleMesh(garbage); });
     EXPECT_NE(msg.find(garbage), std::string::npos);
     EXPECT_NE(msg.find("cannot read"), std::string::npos);
@@ -39,7 +40,8 @@ TEST(MeshInput, MissingAndGarbageFilesAreErrorsNamingTheFile) {
 TEST(MeshInput, NanCoordinatesAreErrors) {
     // ASCII: the reader itself refuses "nan" (iostreams do not parse it).
     const std::string ascii = meshtest::writeText(
-        "nan.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 nan 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+        "nan.off",
+        "OFF\n4 4 0\n0 0 0\n1 0 0\n0 nan 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
     EXPECT_NE(errorOf([&] { loadTriangleMesh(ascii); }).find(ascii), std::string::npos);
 
     // Binary STL: the NaN is read as a float, and our check names the vertex.
@@ -59,18 +61,20 @@ TEST(MeshInput, NanCoordinatesAreErrors) {
     }
     const std::string msg = errorOf([&] { loadTriangleMesh(stl); });
     EXPECT_NE(msg.find(stl), std::string::npos);
-    EXPECT_TRUE(msg.find("non-finite") != std::string::npos || msg.find("cannot read") != std::string::npos);
+    EXPECT_TRUE(msg.find("non-finite") != std::string::npos ||
+                msg.find("cannot read") != std::string::npos);
 
     // Inf from the scale: finite file, overflow after scaling.
-    const std::string big = meshtest::writeOff("big.off", {{0, 0, 0}, {1e300, 0, 0}, {0, 1, 0}, {0, 0, 1}},
-                                               kTetraFaces);
+    const std::string big = meshtest::writeOff(
+        "big.off", {{0, 0, 0}, {1e300, 0, 0}, {0, 1, 0}, {0, 0, 1}}, kTetraFaces);
     const std::string m2 = errorOf([&] { loadTriangleMesh(big, 1e10); });
     EXPECT_NE(m2.find("vertex 1"), std::string::npos);
 }
 
 TEST(MeshInput, BadIndicesAreErrorsNamingTheFace) {
     const std::string p = meshtest::writeText(
-        "badindex.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 9\n3 1 2 3\n");
+        "badindex.off",
+        "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 9\n3 1 2 3\n");
     const std::string msg = errorOf([&] { loadTriangleMesh(p); });
     EXPECT_NE(msg.find(p), std::string::npos);
 }
@@ -91,9 +95,10 @@ TEST(MeshInput, ZeroAreaFacesAreRemovedAndCounted) {
 }
 
 TEST(MeshInput, QuadsAreFanTriangulatedAndScaledAndOffset) {
-    const std::string p = meshtest::writeText("cube.off",
-                                              "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
-                                              "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 2 3 7 6\n4 1 2 6 5\n4 0 4 7 3\n");
+    const std::string p =
+        meshtest::writeText("cube.off",
+                            "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
+                            "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 2 3 7 6\n4 1 2 6 5\n4 0 4 7 3\n");
     const auto m = loadTriangleMesh(p, 0.01, Vec3d(1, 2, 3));
     EXPECT_EQ(m.triangles.size(), 12u);
     EXPECT_EQ(m.selfIntersectionCheck, 0);
@@ -123,7 +128,9 @@ TEST(MeshInput, ImplausibleSizeSuggestsScale) {
     // At scale 0.0135 it is a 0.235 m head: fine.
     EXPECT_NO_THROW(capillary::checkPlausibleSize(loadTriangleMesh(head, 0.0135), 4e-4));
     // And a mesh smaller than two voxels.
-    EXPECT_NE(errorOf([&] { capillary::checkPlausibleSize(loadTriangleMesh(head, 1e-5), 4e-4); }).find("scale"),
+    EXPECT_NE(errorOf([&] {
+                  capillary::checkPlausibleSize(loadTriangleMesh(head, 1e-5), 4e-4);
+              }).find("scale"),
               std::string::npos);
 }
 
@@ -131,10 +138,11 @@ TEST(MeshInput, RealMeshesLoad) {
     for (const char* name : {"head.off", "man.off"}) {
         const auto m = loadTriangleMesh(meshtest::meshPath(name));
         const auto e = m.bounds().extents();
-        std::printf("  %s: %zu points, %zu triangles, %lld zero-area removed, self-intersection %d, "
-                    "extent %.4g %.4g %.4g\n",
-                    name, m.points.size(), m.triangles.size(), (long long)m.removedZeroAreaFaces,
-                    m.selfIntersectionCheck, e[0], e[1], e[2]);
+        std::printf(
+            "  %s: %zu points, %zu triangles, %lld zero-area removed, self-intersection %d, "
+            "extent %.4g %.4g %.4g\n",
+            name, m.points.size(), m.triangles.size(), (long long)m.removedZeroAreaFaces,
+            m.selfIntersectionCheck, e[0], e[1], e[2]);
         EXPECT_GT(m.triangles.size(), 2000u);
     }
 }

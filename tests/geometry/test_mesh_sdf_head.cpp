@@ -38,7 +38,8 @@ TEST(MeshSdfHead, SignMatchesRayParityAndNoJumpsAwayFromTheRim) {
     // 1. Sign against ray parity.
     // Majority of three nearly horizontal rays (a ray grazing an edge or leaving through a
     // small hole can miscount; three rarely all do).
-    const Vec3d dirs[3] = {Vec3d(1.0, 0.0123, 0.0371).unitSafe(), Vec3d(-0.0217, 0.0153, 1.0).unitSafe(),
+    const Vec3d dirs[3] = {Vec3d(1.0, 0.0123, 0.0371).unitSafe(),
+                           Vec3d(-0.0217, 0.0153, 1.0).unitSafe(),
                            Vec3d(-1.0, -0.0131, 0.0291).unitSafe()};
     auto insideRef = [&](const Vec3d& x) {
         int votes = 0;
@@ -52,14 +53,17 @@ TEST(MeshSdfHead, SignMatchesRayParityAndNoJumpsAwayFromTheRim) {
         ++checked;
         if ((phi < 0) != inside) {
             ++wrong;
-            if (wrong < 5) std::printf("  mismatch at (%g %g %g): phi %g, parity inside %d\n", x[0], x[1], x[2], phi, inside);
+            if (wrong < 5)
+                std::printf("  mismatch at (%g %g %g): phi %g, parity inside %d\n", x[0], x[1],
+                            x[2], phi, inside);
         }
     };
     for (size_t f = 0; f < m.triangles.size(); f += 5) {
         const auto& t = m.triangles[f];
         const Vec3d c = (m.points[t[0]] + m.points[t[1]] + m.points[t[2]]) / 3.0;
         if (c[1] < box.min()[1] + 0.3 * height) continue;
-        const Vec3d n = (m.points[t[1]] - m.points[t[0]]).cross(m.points[t[2]] - m.points[t[0]]).unitSafe();
+        const Vec3d n =
+            (m.points[t[1]] - m.points[t[0]]).cross(m.points[t[2]] - m.points[t[0]]).unitSafe();
         check(c + 3 * dx * n);
         check(c - 3 * dx * n);
     }
@@ -71,8 +75,9 @@ TEST(MeshSdfHead, SignMatchesRayParityAndNoJumpsAwayFromTheRim) {
                 insideLattice += insideRef(x);
                 check(x);
             }
-    std::printf("  sign vs ray parity: %lld points (%lld lattice points inside the skull), %lld wrong\n",
-                (long long)checked, (long long)insideLattice, (long long)wrong);
+    std::printf(
+        "  sign vs ray parity: %lld points (%lld lattice points inside the skull), %lld wrong\n",
+        (long long)checked, (long long)insideLattice, (long long)wrong);
     EXPECT_EQ(wrong, 0);
     EXPECT_GT(insideLattice, 20);
 
@@ -84,7 +89,8 @@ TEST(MeshSdfHead, SignMatchesRayParityAndNoJumpsAwayFromTheRim) {
     {
         std::map<std::pair<uint32_t, uint32_t>, int> count;
         for (const auto& t : m.triangles)
-            for (int k = 0; k < 3; ++k) ++count[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}];
+            for (int k = 0; k < 3; ++k)
+                ++count[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}];
         for (const auto& [e, n] : count)
             if (n == 1) border.push_back({m.points[e.first], m.points[e.second]});
     }
@@ -104,14 +110,16 @@ TEST(MeshSdfHead, SignMatchesRayParityAndNoJumpsAwayFromTheRim) {
             if (!acc.probeValue(nb, other)) continue;
             if ((*it < 0) == (other < 0) || std::abs(*it) + std::abs(other) <= 1.05 * dx) continue;
             ++jumps;
-            const double d = std::min(rimDistance(xform->indexToWorld(it.getCoord())), rimDistance(xform->indexToWorld(nb)));
+            const double d = std::min(rimDistance(xform->indexToWorld(it.getCoord())),
+                                      rimDistance(xform->indexToWorld(nb)));
             worst = std::max(worst, d);
             farJumps += d > 1.05 * dx;
         }
-    std::printf("  band: %lld active voxels, %lld rim voxels cut, %.3f s; %lld sign jumps, "
-                "the farthest %.2f dx from the rim, %lld beyond one voxel\n",
-                (long long)st.activeVoxels, (long long)st.rimCutVoxels, st.seconds, (long long)jumps,
-                worst / dx, (long long)farJumps);
+    std::printf(
+        "  band: %lld active voxels, %lld rim voxels cut, %.3f s; %lld sign jumps, "
+        "the farthest %.2f dx from the rim, %lld beyond one voxel\n",
+        (long long)st.activeVoxels, (long long)st.rimCutVoxels, st.seconds, (long long)jumps,
+        worst / dx, (long long)farJumps);
     EXPECT_EQ(farJumps, 0);
 }
 
@@ -137,6 +145,7 @@ TEST(MeshSdfHead, FluidLocalRegionFarFromTheMeshHasTheOutsideSign) {
         ++total;
         inside += acc.getValue(it.getCoord()) <= 0;
     }
-    std::printf("%lld voxels 5-21 mm above the crown: %lld read inside\n", (long long)total, (long long)inside);
+    std::printf("%lld voxels 5-21 mm above the crown: %lld read inside\n", (long long)total,
+                (long long)inside);
     EXPECT_EQ(inside, 0);
 }

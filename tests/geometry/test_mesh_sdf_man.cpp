@@ -44,10 +44,11 @@ TEST(MeshSdfMan, AgreesWithOpenVdbMeshToVolume) {
     // on purpose ("smooths out bumps caused by self intersecting or overlapping portions
     // of the mesh"): with them, 1.5% of the compared voxels differ by more than 0.1 dx
     // (up to 2.4 dx, ours exact at all of them); without, 0.16% (up to 0.55 dx).
-    const int flags = openvdb::tools::DISABLE_INTERSECTING_VOXEL_REMOVAL | openvdb::tools::DISABLE_RENORMALIZATION;
+    const int flags = openvdb::tools::DISABLE_INTERSECTING_VOXEL_REMOVAL |
+                      openvdb::tools::DISABLE_RENORMALIZATION;
     auto ref = openvdb::tools::meshToVolume<openvdb::FloatGrid>(
-        openvdb::tools::QuadAndTriangleDataAdapter<openvdb::Vec3s, openvdb::Vec3I>(pts, tris), *xform,
-        3.0f, 3.0f, flags);
+        openvdb::tools::QuadAndTriangleDataAdapter<openvdb::Vec3s, openvdb::Vec3I>(pts, tris),
+        *xform, 3.0f, 3.0f, flags);
 
     // Where the two signs differ, a ray-parity test says which one is right: man.off
     // intersects itself (CGAL finds it), and inside an overlap the signs may differ.
@@ -61,8 +62,8 @@ TEST(MeshSdfMan, AgreesWithOpenVdbMeshToVolume) {
         double best = std::numeric_limits<double>::max();
         for (const auto& t : m.triangles) {
             openvdb::Vec3d uvw;
-            const Vec3d c = openvdb::math::closestPointOnTriangleToPoint(m.points[t[0]], m.points[t[1]],
-                                                                         m.points[t[2]], x, uvw);
+            const Vec3d c = openvdb::math::closestPointOnTriangleToPoint(
+                m.points[t[0]], m.points[t[1]], m.points[t[2]], x, uvw);
             best = std::min(best, (c - x).lengthSqr());
         }
         return std::sqrt(best);
@@ -94,7 +95,8 @@ TEST(MeshSdfMan, AgreesWithOpenVdbMeshToVolume) {
         }
         if ((*it < 0) != (r < 0) && std::abs(r) > 1e-6 * dx) {
             ++signs;
-            const bool inside = meshtest::insideByParity(xform->indexToWorld(it.getCoord()), dir, m.points, m.triangles);
+            const bool inside = meshtest::insideByParity(xform->indexToWorld(it.getCoord()), dir,
+                                                         m.points, m.triangles);
             oursRight += (*it < 0) == inside;
             refRight += (r < 0) == inside;
             const bool wound = windingNumber(xform->indexToWorld(it.getCoord())) > 0.5;
@@ -111,21 +113,27 @@ TEST(MeshSdfMan, AgreesWithOpenVdbMeshToVolume) {
         oursExact += oursError <= 1e-3 * dx;
         refExact += std::abs(std::abs(double(r)) - exact) <= 1e-3 * dx;
     }
-    std::printf("  where the two differ by more than 0.1 dx (%lld voxels), the brute-force distance "
-                "equals ours at %lld (worst %.2e dx) and meshToVolume's at %lld\n",
-                (long long)beyond, (long long)oursExact, oursWorst / dx, (long long)refExact);
-    std::printf("  where the signs differ (%lld voxels), the winding number (> 1/2 inside) sides with "
-                "ours at %lld and with meshToVolume at %lld\n",
-                (long long)signs, (long long)oursWinding, (long long)refWinding);
-    std::printf("  sample of %lld compared voxels: %lld signs differ from the winding number's; %lld queries "
-                "of the band signed by the winding number\n",
-                (long long)sampled, (long long)sampledWrong, (long long)st.windingSigns);
-    std::printf("  man: %zu triangles; ours %lld active voxels in %.3f s (%lld queries); meshToVolume %lld; "
-                "compared %lld, max |diff| where the signs agree %.4f dx, %lld voxels beyond 0.1 dx; sign "
-                "disagreements %lld (ray parity sides with ours at %lld, with meshToVolume at %lld)\n",
-                m.triangles.size(), (long long)st.activeVoxels, st.seconds, (long long)st.queries,
-                (long long)ref->activeVoxelCount(), (long long)both, maxDiff / dx, (long long)beyond, (long long)signs,
-                (long long)oursRight, (long long)refRight);
+    std::printf(
+        "  where the two differ by more than 0.1 dx (%lld voxels), the brute-force distance "
+        "equals ours at %lld (worst %.2e dx) and meshToVolume's at %lld\n",
+        (long long)beyond, (long long)oursExact, oursWorst / dx, (long long)refExact);
+    std::printf(
+        "  where the signs differ (%lld voxels), the winding number (> 1/2 inside) sides with "
+        "ours at %lld and with meshToVolume at %lld\n",
+        (long long)signs, (long long)oursWinding, (long long)refWinding);
+    std::printf(
+        "  sample of %lld compared voxels: %lld signs differ from the winding number's; %lld "
+        "queries "
+        "of the band signed by the winding number\n",
+        (long long)sampled, (long long)sampledWrong, (long long)st.windingSigns);
+    std::printf(
+        "  man: %zu triangles; ours %lld active voxels in %.3f s (%lld queries); meshToVolume "
+        "%lld; "
+        "compared %lld, max |diff| where the signs agree %.4f dx, %lld voxels beyond 0.1 dx; sign "
+        "disagreements %lld (ray parity sides with ours at %lld, with meshToVolume at %lld)\n",
+        m.triangles.size(), (long long)st.activeVoxels, st.seconds, (long long)st.queries,
+        (long long)ref->activeVoxelCount(), (long long)both, maxDiff / dx, (long long)beyond,
+        (long long)signs, (long long)oursRight, (long long)refRight);
     EXPECT_GT(both, int64_t(0.9 * double(ref->activeVoxelCount()) * 5.0 / 6.0));
     // See the header. Measured 2026-12-17: 942 voxels (0.16%) beyond 0.1 dx, all exact
     // in ours; 5942 (0.98%) opposite signs, all ours by the winding number.
@@ -147,7 +155,8 @@ TEST(MeshSdfMan, AgreesWithOpenVdbMeshToVolume) {
                 const Vec3d x = box.min() + Vec3d(fx, fy, fz) * box.extents();
                 const openvdb::Coord ijk = xform->worldToIndexCellCentered(x);
                 if (acc.isValueOn(ijk)) continue;
-                const bool inside = meshtest::insideByParity(xform->indexToWorld(ijk), dir, m.points, m.triangles);
+                const bool inside =
+                    meshtest::insideByParity(xform->indexToWorld(ijk), dir, m.points, m.triangles);
                 ++far;
                 deepInside += inside;
                 wrongFar += (acc.getValue(ijk) < 0) != inside;

@@ -65,14 +65,19 @@ TEST(MeshSdfSphere, BandMatchesAnalyticDistanceAndSign) {
         }
     }
     const double tol = 0.05 * dx + s.tessellation;
-    std::printf("  icosphere: %lld active voxels, %lld queries, %.3f s; tessellation error %.3g m "
-                "(%.3f dx); max |phi - exact| %.3g m (%.3f dx), tolerance %.3f dx; wrong signs %lld of %lld\n",
-                (long long)st.activeVoxels, (long long)st.queries, st.seconds, s.tessellation,
-                s.tessellation / dx, maxErr, maxErr / dx, tol / dx, (long long)wrongSign, (long long)checkedSign);
+    std::printf(
+        "  icosphere: %lld active voxels, %lld queries, %.3f s; tessellation error %.3g m "
+        "(%.3f dx); max |phi - exact| %.3g m (%.3f dx), tolerance %.3f dx; wrong signs %lld of "
+        "%lld\n",
+        (long long)st.activeVoxels, (long long)st.queries, st.seconds, s.tessellation,
+        s.tessellation / dx, maxErr, maxErr / dx, tol / dx, (long long)wrongSign,
+        (long long)checkedSign);
     EXPECT_LE(maxErr, tol);
     EXPECT_EQ(wrongSign, 0);
     // Every voxel within 2.9 dx of the sphere is in the band.
-    const double expected = 4.0 / 3.0 * M_PI * (std::pow(s.r + 2.9 * dx, 3) - std::pow(s.r - 2.9 * dx, 3)) / (dx * dx * dx);
+    const double expected = 4.0 / 3.0 * M_PI *
+                            (std::pow(s.r + 2.9 * dx, 3) - std::pow(s.r - 2.9 * dx, 3)) /
+                            (dx * dx * dx);
     EXPECT_GE(double(st.activeVoxels), 0.99 * expected);
     // Far inside and far outside (inactive) values carry the right sign.
     auto acc = grid->getConstAccessor();
@@ -85,7 +90,9 @@ TEST(MeshSdfSphere, ClosestPointBarycentrics) {
     const auto& m = s.sdf->mesh();
     double maxDev = 0;
     for (int i = 0; i < 200; ++i) {
-        const Vec3d x = s.c + (0.02 + 0.0004 * i) * Vec3d(std::cos(0.7 * i), std::sin(1.3 * i), std::cos(0.37 * i)).unitSafe();
+        const Vec3d x =
+            s.c + (0.02 + 0.0004 * i) *
+                      Vec3d(std::cos(0.7 * i), std::sin(1.3 * i), std::cos(0.37 * i)).unitSafe();
         const auto cp = s.sdf->closestPoint(x);
         const auto& t = m.triangles[cp.triangle];
         const Vec3d p = cp.barycentric[0] * m.points[t[0]] + cp.barycentric[1] * m.points[t[1]] +

@@ -19,8 +19,8 @@
 namespace capillary {
 namespace {
 
-constexpr double kL = 0.01;                  // m, half the top face's side
-constexpr double kDx = kL / 8;               // m
+constexpr double kL = 0.01;     // m, half the top face's side
+constexpr double kDx = kL / 8;  // m
 constexpr double kRad = M_PI / 180.0;
 
 double expectedDegrees(double x, double shift = 0) { return 30 + 60 * (x - shift + kL) / (2 * kL); }
@@ -50,7 +50,8 @@ SolidSet movedSolids(const Scene& scene, double t0, double t1) {
     SolidSet solids(scene.colliders, g);
     auto where = openvdb::MaskGrid::create(false);
     where->setTransform(g.transform());
-    where->tree().denseFill(openvdb::CoordBBox(openvdb::Coord(0), g.cells() - openvdb::Coord(1)), true, true);
+    where->tree().denseFill(openvdb::CoordBBox(openvdb::Coord(0), g.cells() - openvdb::Coord(1)),
+                            true, true);
     solids.moveTo(t0, t1, *where);
     return solids;
 }
@@ -70,7 +71,8 @@ TEST(Wetting, VertexFileIsInterpolatedOverTheTriangles) {
     std::string angles = "# x = -L vertices 30, x = +L vertices 90\n";
     for (int i = 0; i < 8; ++i) angles += (i & 1) ? "90\n" : "30  # x = -L\n";
     const std::string file = meshtest::writeText("wetting-plate.angles", angles);
-    const SolidSet solids = movedSolids(plateScene("contact_angle: 60, contact_angle_vertices: " + file), 0, 0);
+    const SolidSet solids =
+        movedSolids(plateScene("contact_angle: 60, contact_angle_vertices: " + file), 0, 0);
     const double worst = worstTopFaceError(solids);
     std::printf("vertex file: worst %.2e deg on the top face\n", worst);
     EXPECT_LT(worst, 1e-3);  // float storage of a linear field
@@ -81,7 +83,8 @@ TEST(Wetting, MeshRegionsHoldTheVerticesTheyCover) {
     // here; 90° from a second region over x = +L): the same linear field on the face.
     const SolidSet solids = movedSolids(
         plateScene("contact_angle: 60, contact_angle_regions: [{box: {min: [-0.02, -0.02, -0.02], "
-                   "max: [-0.005, 0.02, 0.02], contact_angle: 30}}, {sphere: {center: [0.01, 0, 0.01], radius: 0.03, contact_angle: 90}}]"),
+                   "max: [-0.005, 0.02, 0.02], contact_angle: 30}}, {sphere: {center: [0.01, 0, "
+                   "0.01], radius: 0.03, contact_angle: 90}}]"),
         0, 0);
     EXPECT_LT(worstTopFaceError(solids), 1e-3);
 }
@@ -119,7 +122,8 @@ colliders:
 TEST(Wetting, MergedFileVerticesMapToOnePoint) {
     // Vertex 4 repeats vertex 0 (as STL files store corners): one point, both indices.
     const std::vector<meshtest::Vec3d> v = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, 0}};
-    const std::string p = meshtest::writeOff("wetting-merged.off", v, {{0, 2, 1}, {0, 1, 3}, {4, 3, 2}, {1, 2, 3}});
+    const std::string p =
+        meshtest::writeOff("wetting-merged.off", v, {{0, 2, 1}, {0, 1, 3}, {4, 3, 2}, {1, 2, 3}});
     const TriangleMesh m = loadTriangleMesh(p);
     ASSERT_EQ(m.points.size(), 4u);
     ASSERT_EQ(m.pointOfFileVertex.size(), 5u);
@@ -131,7 +135,8 @@ TEST(Wetting, BadVertexFilesAreNamedWithTheLine) {
     const std::string count = meshtest::writeText("wetting-count.angles", "30 30 30\n");
     std::string message = meshtest::errorOf([&] { readVertexContactAngles(count, 8); });
     EXPECT_NE(message.find(count), std::string::npos);
-    EXPECT_NE(message.find("one contact angle per vertex of the mesh file (8), found 3"), std::string::npos);
+    EXPECT_NE(message.find("one contact angle per vertex of the mesh file (8), found 3"),
+              std::string::npos);
 
     const std::string range = meshtest::writeText("wetting-range.angles", "30\n190\n");
     message = meshtest::errorOf([&] { readVertexContactAngles(range, 2); });
@@ -147,8 +152,11 @@ TEST(Wetting, BadVertexFilesAreNamedWithTheLine) {
     EXPECT_NE(message.find("/nonexistent/x.angles"), std::string::npos);
 
     // Through the scene: the count is that of the mesh file (8 vertices).
-    message = meshtest::errorOf([&] { movedSolids(plateScene("contact_angle: 60, contact_angle_vertices: " + count), 0, 0); });
-    EXPECT_NE(message.find("colliders[0].mesh.contact_angle_vertices: " + count), std::string::npos);
+    message = meshtest::errorOf([&] {
+        movedSolids(plateScene("contact_angle: 60, contact_angle_vertices: " + count), 0, 0);
+    });
+    EXPECT_NE(message.find("colliders[0].mesh.contact_angle_vertices: " + count),
+              std::string::npos);
     EXPECT_NE(message.find("(8), found 3"), std::string::npos);
 }
 

@@ -45,7 +45,9 @@ struct TwoSpheres {
         }
     }
     // Inside either sphere: 1 or 2 enclosing spheres.
-    int enclosing(const Vec3d& x) const { return ((x - c1).length() < r1) + ((x - c2).length() < r2); }
+    int enclosing(const Vec3d& x) const {
+        return ((x - c1).length() < r1) + ((x - c2).length() < r2);
+    }
     // Distance from x to the nearer sphere surface.
     double nearestSurface(const Vec3d& x) const {
         return std::min(std::abs((x - c1).length() - r1), std::abs((x - c2).length() - r2));
@@ -66,7 +68,9 @@ TEST(WindingNumber, IcosphereIsOneInsideZeroOutside) {
     for (int i = 0; i < 2000; ++i) {
         // Radii from 0.1 r to 2 r, more of them near the surface.
         const double s = i % 2 ? 0.1 + 1.9 * (i % 97) / 96.0 : 0.9 + 0.2 * (i % 89) / 88.0;
-        const Vec3d x = c + s * r * Vec3d(std::cos(0.7 * i), std::sin(1.3 * i), std::cos(0.37 * i + 1)).unitSafe();
+        const Vec3d x =
+            c +
+            s * r * Vec3d(std::cos(0.7 * i), std::sin(1.3 * i), std::cos(0.37 * i + 1)).unitSafe();
         if (std::abs((x - c).length() - r) < 0.02 * r) continue;  // the faces lie within 0.6% of r
         const double expected = (x - c).length() < r ? 1.0 : 0.0;
         const double exact = w.exactAt(x), fast = w.at(x);
@@ -74,8 +78,8 @@ TEST(WindingNumber, IcosphereIsOneInsideZeroOutside) {
         worstFast = std::max(worstFast, std::abs(fast - exact));
         ++n;
     }
-    std::printf("  icosphere, %d points: |exact - 0 or 1| <= %.2e, |hierarchy - exact| <= %.2e\n", n, worstExact,
-                worstFast);
+    std::printf("  icosphere, %d points: |exact - 0 or 1| <= %.2e, |hierarchy - exact| <= %.2e\n",
+                n, worstExact, worstFast);
     EXPECT_GT(n, 1500);
     EXPECT_LT(worstExact, 1e-9);
     EXPECT_LT(worstFast, 0.06);
@@ -98,8 +102,9 @@ TEST(WindingNumber, OverlappingSpheresCountTwoInTheLens) {
             worstFast = std::max(worstFast, std::abs(fast - exact));
             lens += expected == 2;
         }
-    std::printf("  two spheres: %d lens points; |exact - count| <= %.2e, |hierarchy - exact| <= %.2e\n", lens,
-                worstExact, worstFast);
+    std::printf(
+        "  two spheres: %d lens points; |exact - count| <= %.2e, |hierarchy - exact| <= %.2e\n",
+        lens, worstExact, worstFast);
     EXPECT_GT(lens, 20);
     EXPECT_LT(worstExact, 1e-9);
     EXPECT_LT(worstFast, 0.06);
@@ -108,8 +113,8 @@ TEST(WindingNumber, OverlappingSpheresCountTwoInTheLens) {
 namespace {
 // Band voxels of `sdf` farther than 2 tessellation errors from both spheres whose sign is
 // not the union's; `checked` counts the voxels compared, `lens` those in both spheres.
-int64_t wrongUnionSigns(const TwoSpheres& s, const capillary::MeshSdf& sdf, double dx, int64_t* checked,
-                        int64_t* lens, capillary::BandStats* st) {
+int64_t wrongUnionSigns(const TwoSpheres& s, const capillary::MeshSdf& sdf, double dx,
+                        int64_t* checked, int64_t* lens, capillary::BandStats* st) {
     auto xform = openvdb::math::Transform::createLinearTransform(dx);
     auto grid = sdf.buildBand(*xform, 3.0, nullptr, st);
     int64_t wrong = 0;
@@ -145,11 +150,14 @@ TEST(MeshSdfSelfIntersecting, OverlappingSpheresTakeTheUnionsSign) {
     int64_t checked0 = 0, lens0 = 0;
     capillary::BandStats st0;
     const int64_t wrong0 = wrongUnionSigns(s, pseudoNormalOnly, dx, &checked0, &lens0, &st0);
-    std::printf("  two spheres, dx 1 mm: %lld band voxels compared (%lld in the lens); wrong signs %lld with the "
-                "winding number (%lld of %lld queries signed by it, %.3f s), %lld with the pseudo-normal alone "
-                "(%.3f s)\n",
-                (long long)checked, (long long)lens, (long long)wrong, (long long)st.windingSigns,
-                (long long)st.queries, st.seconds, (long long)wrong0, st0.seconds);
+    std::printf(
+        "  two spheres, dx 1 mm: %lld band voxels compared (%lld in the lens); wrong signs %lld "
+        "with the "
+        "winding number (%lld of %lld queries signed by it, %.3f s), %lld with the pseudo-normal "
+        "alone "
+        "(%.3f s)\n",
+        (long long)checked, (long long)lens, (long long)wrong, (long long)st.windingSigns,
+        (long long)st.queries, st.seconds, (long long)wrong0, st0.seconds);
     EXPECT_GT(lens, 100);
     EXPECT_EQ(wrong, 0);
     EXPECT_GT(wrong0, 100);  // the pseudo-normal of the inner surface says "outside" in the lens
@@ -163,9 +171,12 @@ TEST(MeshSdfSelfIntersecting, ASequenceWithOneIntersectingFrameIsSignedByTheWind
     TwoSpheres s;
     const uint32_t n = uint32_t(s.v.size() / 2);
     std::vector<Vec3d> apart = s.v;
-    for (uint32_t i = n; i < apart.size(); ++i) apart[i] += Vec3d(0.03, 0, 0);  // 6 cm apart: no overlap
-    const std::string pattern = meshtest::writeSequence("two-spheres.%02d.off", 0, {apart, s.v}, s.f);
-    EXPECT_EQ(capillary::loadTriangleMesh(meshtest::frameName(pattern, 0)).selfIntersectionCheck, 0);
+    for (uint32_t i = n; i < apart.size(); ++i)
+        apart[i] += Vec3d(0.03, 0, 0);  // 6 cm apart: no overlap
+    const std::string pattern =
+        meshtest::writeSequence("two-spheres.%02d.off", 0, {apart, s.v}, s.f);
+    EXPECT_EQ(capillary::loadTriangleMesh(meshtest::frameName(pattern, 0)).selfIntersectionCheck,
+              0);
     capillary::MeshSource source;
     source.file = pattern;
     source.isSequence = true;

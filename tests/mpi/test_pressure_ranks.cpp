@@ -63,7 +63,10 @@ Vec loadSolution(const std::string& path) {
     return v;
 }
 // max |x − ref| / max |ref| of two solution files of the same length, and max |ref|.
-struct Difference { double relative, refMax; PetscInt size, refSize; };
+struct Difference {
+    double relative, refMax;
+    PetscInt size, refSize;
+};
 Difference compareSolutions(const std::string& refPath, const std::string& path) {
     Vec ref = loadSolution(refPath), x = loadSolution(path);
     Difference d{0, 0, 0, 0};
@@ -87,8 +90,9 @@ TEST(PressureRanks, SameSolutionOnAnyRankCount) {
     Simulation sim(loadSceneFromString(kScene, "<test_pressure_ranks>"));
     for (int i = 0; i < 2; ++i) {
         const SubstepStats s = sim.substep(sim.nextTimeStep(1.0));
-        std::printf("substep %ld: dt %.3g s, %zu particles, %ld fluid cells, %d pressure iterations\n",
-                    long(s.step), s.dt, s.particles, long(s.fluidCells), s.pressureIterations);
+        std::printf(
+            "substep %ld: dt %.3g s, %zu particles, %ld fluid cells, %d pressure iterations\n",
+            long(s.step), s.dt, s.particles, long(s.fluidCells), s.pressureIterations);
     }
 
     PressureInputs in = sim.pressureInputs(sim.lastDt());
@@ -151,8 +155,9 @@ TEST(PressureRanks, SameSolutionOnAnyRankCount) {
 
         const Difference d = compareSolutions(compareStem + ".mpirun1.bin", solution);
         ASSERT_EQ(d.size, d.refSize);
-        std::printf("[rank %d/%d] KSP solution: max |p%d - p1| / max |p1| = %.3e (tolerance 1e-8)\n",
-                    rank, size, size, d.relative);
+        std::printf(
+            "[rank %d/%d] KSP solution: max |p%d - p1| / max |p1| = %.3e (tolerance 1e-8)\n", rank,
+            size, size, d.relative);
         EXPECT_LT(d.relative, 1e-8);
     }
 }
@@ -171,8 +176,8 @@ TEST(ViscosityRanks, SameSolutionOnAnyRankCount) {
     for (auto it = u.comp[1]->beginValueOn(); it; ++it)
         it.setValue(float(it.getValue() - 9.81 * in.dt));
     const int rank = PetscSession::rank(), size = PetscSession::size();
-    const std::string solution = (size == 1 ? writeStem : compareStem) + ".viscosity.mpirun" +
-                                 std::to_string(size) + ".bin";
+    const std::string solution =
+        (size == 1 ? writeStem : compareStem) + ".viscosity.mpirun" + std::to_string(size) + ".bin";
     CAPILLARY_PETSC(PetscOptionsSetValue(nullptr, "-viscosity_ksp_view_solution",
                                          ("binary:" + solution).c_str()));
     const ViscosityResult r = solveViscosity(in, u);
@@ -184,9 +189,10 @@ TEST(ViscosityRanks, SameSolutionOnAnyRankCount) {
     ASSERT_GE(size, 2) << "the comparison is meant to run on more than one rank";
     const Difference d = compareSolutions(compareStem + ".viscosity.mpirun1.bin", solution);
     ASSERT_EQ(d.size, d.refSize) << "different viscosity unknowns on " << size << " ranks";
-    std::printf("[rank %d/%d] viscosity KSP solution: max |u%d - u1| / max |u1| = %.3e "
-                "(tolerance 1e-8)\n",
-                rank, size, size, d.relative);
+    std::printf(
+        "[rank %d/%d] viscosity KSP solution: max |u%d - u1| / max |u1| = %.3e "
+        "(tolerance 1e-8)\n",
+        rank, size, size, d.relative);
     ASSERT_GT(d.refMax, 0.1);
     EXPECT_LT(d.relative, 1e-8);
 }
@@ -196,9 +202,12 @@ int main(int argc, char** argv) {
     std::vector<std::string> petsc;  // everything that is not ours goes to PETSc
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        if (a.rfind("--write=", 0) == 0) writeStem = a.substr(8);
-        else if (a.rfind("--compare=", 0) == 0) compareStem = a.substr(10);
-        else petsc.push_back(a);
+        if (a.rfind("--write=", 0) == 0)
+            writeStem = a.substr(8);
+        else if (a.rfind("--compare=", 0) == 0)
+            compareStem = a.substr(10);
+        else
+            petsc.push_back(a);
     }
     capillary::PetscSession session(petsc);
     openvdb::initialize();

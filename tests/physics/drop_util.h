@@ -41,7 +41,8 @@ inline std::string octantScene(double extent, double dx, const std::string& bodi
 inline void runSubsteps(Simulation& sim, int n,
                         const std::function<void(const SubstepStats&)>& each = {}) {
     for (int i = 0; i < n; ++i) {
-        const SubstepStats s = sim.substep(sim.nextTimeStep(std::numeric_limits<double>::infinity()));
+        const SubstepStats s =
+            sim.substep(sim.nextTimeStep(std::numeric_limits<double>::infinity()));
         if (each) each(s);
     }
 }

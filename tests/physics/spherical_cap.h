@@ -38,8 +38,7 @@ inline double capBaseRadius(double volume, double theta) {
 // the wall bends the surface, is left out): |x − (axis, c)|² = R² is linear in c and
 // R² − c² (least squares). Heights are measured along +y from the wall plane y = wall.
 inline SphericalCap fitSphericalCap(const openvdb::FloatGrid& phi, const GridGeometry& g,
-                                    double wall, double skip, double axisX = 0,
-                                    double axisZ = 0) {
+                                    double wall, double skip, double axisX = 0, double axisZ = 0) {
     std::vector<openvdb::Vec3d> pts;
     auto acc = phi.getConstAccessor();
     for (auto it = phi.cbeginValueOn(); it; ++it) {

@@ -31,8 +31,8 @@ double angularMomentumZ(const Particles& p) {
 }
 
 double lossAfter100Substeps(const std::string& transfer) {
-    Simulation sim(test::sceneFrom(kSpinningBall, {"solver.transfer=" + transfer,
-                                                   "solver.flip_ratio=0"}));
+    Simulation sim(
+        test::sceneFrom(kSpinningBall, {"solver.transfer=" + transfer, "solver.flip_ratio=0"}));
     const double L0 = angularMomentumZ(sim.particles());
     const size_t n0 = sim.particles().size();
     for (int i = 0; i < 100; ++i) sim.substep({/*dt=*/2e-4, StepLimit::Cfl});

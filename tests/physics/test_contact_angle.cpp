@@ -22,7 +22,9 @@ constexpr double kDeg = M_PI / 180.0;
 // surface ends at the wall (its nearest liquid is the contact line), and a sin θ with
 // slope sin θ where the ghost particles have continued the surface through the wall at
 // θ (levelset/fluid_sdf.h): the distance to that continuation.
-struct Voxel { double phiS, phiFAtWall, slope; };
+struct Voxel {
+    double phiS, phiFAtWall, slope;
+};
 enum class DrySide { EndsAtWall, ContinuedThroughWall };
 Voxel besideContactLine(double a, double h, double theta, DrySide dry = DrySide::EndsAtWall) {
     if (a < 0 || dry == DrySide::ContinuedThroughWall)
@@ -92,7 +94,8 @@ double zeroCrossingX(const openvdb::FloatGrid& phi, const GridGeometry& g, int j
     for (int i = 0; i + 1 < g.cells()[0]; ++i) {
         const double p0 = acc.getValue(openvdb::Coord(i, j, k));
         const double p1 = acc.getValue(openvdb::Coord(i + 1, j, k));
-        if (p0 < 0 && p1 >= 0) return g.cellCenter(openvdb::Coord(i, j, k))[0] + g.dx() * p0 / (p0 - p1);
+        if (p0 < 0 && p1 >= 0)
+            return g.cellCenter(openvdb::Coord(i, j, k))[0] + g.dx() * p0 / (p0 - p1);
     }
     return std::nan("");
 }
@@ -122,8 +125,8 @@ colliders:
                 // The particle surface reaches 0.6 voxel into the wall beneath the liquid.
                 const double bottom = -0.6 * dx;
                 const double ox = std::max(x[0], 0.0), oy = std::max(bottom - x[1], 0.0);
-                const double d = (ox > 0 || oy > 0) ? std::hypot(ox, oy)
-                                                    : -std::min(-x[0], x[1] - bottom);
+                const double d =
+                    (ox > 0 || oy > 0) ? std::hypot(ox, oy) : -std::min(-x[0], x[1] - bottom);
                 band->tree().setValueOn(c);
                 phiF->tree().setValue(c, float(std::clamp(d, -3 * dx, 3 * dx)));
             }
@@ -145,12 +148,16 @@ colliders:
 TEST(ContactAngleStage, ContinuesTheInterfaceIntoTheSolidAtTheContactAngle) {
     // The construction and the redistancing alone place the continued interface within
     // 0.15 voxel of x = h cot θ.
-    struct Case { double theta, bound; };
+    struct Case {
+        double theta, bound;
+    };
     for (const Case c : {Case{45, 0.15}, Case{60, 0.15}, Case{90, 0.15}}) {
         const double e0 = worstContinuationError(c.theta, /*smoothing=*/0);
         const double e1 = worstContinuationError(c.theta, /*smoothing=*/1);
-        std::printf("contact-angle continuation, theta %.0f: worst %.3f voxel unsmoothed, "
-                    "%.3f after one Gaussian pass\n", c.theta, e0, e1);
+        std::printf(
+            "contact-angle continuation, theta %.0f: worst %.3f voxel unsmoothed, "
+            "%.3f after one Gaussian pass\n",
+            c.theta, e0, e1);
         EXPECT_LT(e0, c.bound) << "θ = " << c.theta;
         // The talk's Gaussian pass near the wall may bend the continuation by ≤ 0.1 voxel more.
         EXPECT_LT(e1, c.bound + 0.1) << "θ = " << c.theta;
@@ -198,8 +205,9 @@ TEST(ContactAngleStage, LeavesTheLiquidAwayFromTheSolidAsItWas) {
         if ((pa < 0) != (pb < 0)) ++signs;
         worst = std::max(worst, std::abs(double(pa - pb)) / dx);
     }
-    std::printf("away from the plate: %d cells, %d of opposite sign, worst |difference| %.3g voxel\n",
-                cells, signs, worst);
+    std::printf(
+        "away from the plate: %d cells, %d of opposite sign, worst |difference| %.3g voxel\n",
+        cells, signs, worst);
     EXPECT_GT(cells, 1000);
     EXPECT_EQ(signs, 0);
     EXPECT_LT(worst, 0.05);
@@ -236,7 +244,9 @@ TEST(ContactAngleStage, ReadsAirInTheWallBeneathADropThatDoesNotTouchIt) {
     // within the region, so the sweeps have nothing to start from: every solid voxel must
     // read air at the clamp, not FastSweeping's unswept FLT_MAX. (3) 20 voxels above at
     // cfl 1 the band does not reach the plate: the wetted φf is the particle φf.
-    struct Case { double gap, cfl; };
+    struct Case {
+        double gap, cfl;
+    };
     for (const double theta : {45.0, 90.0}) {
         for (const Case c : {Case{2, 1}, Case{12, 10}, Case{20, 1}}) {
             Simulation sim(test::sceneFrom(hoveringDropScene(theta, c.gap, c.cfl)));
@@ -260,10 +270,11 @@ TEST(ContactAngleStage, ReadsAirInTheWallBeneathADropThatDoesNotTouchIt) {
                     if (drop < 4 * dx) worst = std::max(worst, std::abs(*it - drop) / dx);
                 }
             }
-            std::printf("hovering drop, theta %.0f, gap %.0f voxels, cfl %.0f: %d solid voxels "
-                        "(%d in the wall row, %d of them air; worst |wetted - distance to the drop| "
-                        "there %.3f voxel), %d at the clamp, %d changed\n",
-                        theta, c.gap, c.cfl, solid, wallRow, airInWallRow, worst, atClamp, changed);
+            std::printf(
+                "hovering drop, theta %.0f, gap %.0f voxels, cfl %.0f: %d solid voxels "
+                "(%d in the wall row, %d of them air; worst |wetted - distance to the drop| "
+                "there %.3f voxel), %d at the clamp, %d changed\n",
+                theta, c.gap, c.cfl, solid, wallRow, airInWallRow, worst, atClamp, changed);
             if (c.gap == 2) {
                 EXPECT_GT(wallRow, 20) << "θ " << theta;
                 EXPECT_EQ(airInWallRow, wallRow) << "θ " << theta;

@@ -44,15 +44,16 @@ Sweep sweep(double dxScale) {
     const double stroke = 0.0046, x0 = -0.0023;  // the blade's centre runs x0 … x0 + stroke
     const double halfVolume = M_PI * kR0 * kR0 * kR0 / 3;  // the half hemisphere, m³
     const double Rc = test::capSphereRadius(2 * halfVolume, theta * M_PI / 180);
-    const std::string blade =
-        test::writeBoxMeshFile("sweep-blade.off", {x0 - dx, -0.0003, -0.001}, {x0 + dx, 0.0018, 0.0012});
+    const std::string blade = test::writeBoxMeshFile("sweep-blade.off", {x0 - dx, -0.0003, -0.001},
+                                                     {x0 + dx, 0.0018, 0.0012});
     // Keyframes: there and back at U for 55 ms, past the 2000 substeps (≤ 2000·dx/U = 50 ms).
     std::string keys;
     const double pass = stroke / U;
     for (int i = 0; i <= 120; ++i)
         keys += fmt::format("        - {{time: {:.7f}, translation: [{:.7f}, 0, 0]}}\n", i * pass,
                             (i % 2) * stroke);
-    const std::string yaml = fmt::format(R"(
+    const std::string yaml =
+        fmt::format(R"(
 domain: {{min: [-0.0035, {0}, 0], max: [0.0035, 0.0024, 0.0024], dx: {1}, walls: free_slip}}
 time: {{end: 1.0, fps: 1000}}
 gravity: [0, 0, 0]
@@ -67,8 +68,7 @@ colliders:
       contact_angle: {4}
       keyframes:
 {6})",
-                                         -3 * dx, dx, -Rc * std::cos(theta * M_PI / 180), Rc, theta,
-                                         blade, keys);
+                    -3 * dx, dx, -Rc * std::cos(theta * M_PI / 180), Rc, theta, blade, keys);
     Simulation sim(test::sceneFrom(yaml));
     const double n0 = double(sim.particles().size());
     const double v0 = sim.fluidVolume();
@@ -102,8 +102,10 @@ colliders:
         readingDrift = std::max(readingDrift, std::abs(s.volume - v0) / v0);
         minDt = std::min(minDt, s.dt);
         relocated += s.reseedRelocated;
-        for (size_t k = 0; k < stages.seconds.size(); ++k) stages.seconds[k] += s.seconds.seconds[k];
-        for (const auto& x : sim.particles().position) r.inside += sim.solids().phi(openvdb::Vec3d(x)) < 0;
+        for (size_t k = 0; k < stages.seconds.size(); ++k)
+            stages.seconds[k] += s.seconds.seconds[k];
+        for (const auto& x : sim.particles().position)
+            r.inside += sim.solids().phi(openvdb::Vec3d(x)) < 0;
         if (sim.time() <= pass) {  // the first pass: liquid in the blade's shadow behind it
             const double xb = x0 + U * sim.time();
             size_t behind = 0;
@@ -113,24 +115,30 @@ colliders:
             kePass = s.kineticEnergy;
         }
         if (n % 500 == 0) {
-            std::printf("  substep %d, t %.2f ms: KE %.3g J, max speed %.3g m/s, %zu particles, %.0f s\n", n,
-                        sim.time() * 1e3, s.kineticEnergy, s.maxSpeed, s.particles,
-                        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count());
+            std::printf(
+                "  substep %d, t %.2f ms: KE %.3g J, max speed %.3g m/s, %zu particles, %.0f s\n",
+                n, sim.time() * 1e3, s.kineticEnergy, s.maxSpeed, s.particles,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count());
             std::fflush(stdout);
         }
     }
     for (const auto& x : sim.particles().position)
         r.finite &= std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    std::printf("blade at %.0f m/s through a theta %.0f deg half drop (R0/dx %.2f, max %d particles per cell), "
-                "%d substeps = %.1f ms (%.1f passes, smallest dt %.3g s): max KE %.3g J at substep %zu "
-                "(bound %.3g J; 1/2 m U^2 = %.3g J), max speed %.3g m/s = %.2f U at substep %zu, particles "
-                "lost %.2f%% of %.0f (reseeding moved %zu from crowded cells), level-set volume reading drift up to %.0f%%, "
-                "%zu particle-substeps inside a solid; first pass: KE at its end %.3g J, at most %zu "
-                "particles behind the blade in its shadow; %.0f s wall (contact_angle stage %.0f s)\n",
-                U, theta, kR0 / dx, sim.scene().solver.maxParticlesPerCell, n, sim.time() * 1e3, sim.time() / pass, minDt, r.keMax, keAt,
-                r.keBound, 0.5 * mass * U * U, r.speedMax, r.speedMax / U, speedAt, 100 * r.loss, n0, relocated,
-                100 * readingDrift, r.inside, kePass, r.shadowMax, wall, stages[Stage::ContactAngle]);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    std::printf(
+        "blade at %.0f m/s through a theta %.0f deg half drop (R0/dx %.2f, max %d particles per "
+        "cell), "
+        "%d substeps = %.1f ms (%.1f passes, smallest dt %.3g s): max KE %.3g J at substep %zu "
+        "(bound %.3g J; 1/2 m U^2 = %.3g J), max speed %.3g m/s = %.2f U at substep %zu, particles "
+        "lost %.2f%% of %.0f (reseeding moved %zu from crowded cells), level-set volume reading "
+        "drift up to %.0f%%, "
+        "%zu particle-substeps inside a solid; first pass: KE at its end %.3g J, at most %zu "
+        "particles behind the blade in its shadow; %.0f s wall (contact_angle stage %.0f s)\n",
+        U, theta, kR0 / dx, sim.scene().solver.maxParticlesPerCell, n, sim.time() * 1e3,
+        sim.time() / pass, minDt, r.keMax, keAt, r.keBound, 0.5 * mass * U * U, r.speedMax,
+        r.speedMax / U, speedAt, 100 * r.loss, n0, relocated, 100 * readingDrift, r.inside, kePass,
+        r.shadowMax, wall, stages[Stage::ContactAngle]);
     return r;
 }
 
@@ -168,8 +176,12 @@ void expectBoundedAndWhole(double dxScale) {
 TEST(ContactSweep, BladeAtTenMetresPerSecondThroughWettingDropStaysBoundedAndWhole) {
     expectBoundedAndWhole(1.0);
 }
-TEST(ContactSweep, OnALatticeThreePercentFinerTooStaysBoundedAndWhole) { expectBoundedAndWhole(0.97); }
-TEST(ContactSweep, OnALatticeThreePercentCoarserTooStaysBoundedAndWhole) { expectBoundedAndWhole(1.03); }
+TEST(ContactSweep, OnALatticeThreePercentFinerTooStaysBoundedAndWhole) {
+    expectBoundedAndWhole(0.97);
+}
+TEST(ContactSweep, OnALatticeThreePercentCoarserTooStaysBoundedAndWhole) {
+    expectBoundedAndWhole(1.03);
+}
 
 }  // namespace
 }  // namespace capillary

@@ -44,13 +44,15 @@ struct Crowd {
     // n particles in cell c, at its sample points, at rest (moved ones take the grid's).
     void fill(const openvdb::Coord& c, int n) {
         for (int i = 0; i < n; ++i)
-            particles.add(openvdb::Vec3f(g.indexToWorld(samplePointInCell(c, i % 8, 8, uint64_t(i / 8)))),
-                          openvdb::Vec3f(0.f));
+            particles.add(
+                openvdb::Vec3f(g.indexToWorld(samplePointInCell(c, i % 8, 8, uint64_t(i / 8)))),
+                openvdb::Vec3f(0.f));
     }
     // The 26 neighbours of the crowded cell, `count(cell)` particles each.
     template <typename Count>
     void fillNeighbours(Count count) {
-        for (auto it = openvdb::CoordBBox(crowded.offsetBy(-1), crowded.offsetBy(1)).begin(); it; ++it)
+        for (auto it = openvdb::CoordBBox(crowded.offsetBy(-1), crowded.offsetBy(1)).begin(); it;
+             ++it)
             if (*it != crowded) fill(*it, count(*it));
     }
     void fillNeighbours(int liquidCount, int airCount) {
@@ -82,7 +84,9 @@ struct Crowd {
 TEST(CrowdedCell, ExcessFillsTheEmptiestLiquidNeighbourFirstAndIsKept) {
     Crowd d;
     const openvdb::Coord sparse{1, 2, 2};
-    d.fillNeighbours([&](const openvdb::Coord& n) { return !d.liquid(n) ? 0 : n == sparse ? 4 : 8; });
+    d.fillNeighbours([&](const openvdb::Coord& n) {
+        return !d.liquid(n) ? 0 : n == sparse ? 4 : 8;
+    });
     ReseedCounts counts;
     auto perCell = d.reseed(&counts);
     EXPECT_EQ(counts.relocated, 14u);

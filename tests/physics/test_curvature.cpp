@@ -55,9 +55,12 @@ openvdb::FloatGrid::Ptr exactSdf(const GridGeometry& g, double R, int axis,
                 openvdb::Vec3d x = g.transform()->indexToWorld(openvdb::Coord(i, j, k)) - centre;
                 if (axis >= 0) x[axis] = 0;
                 const double d = x.length() - R;
-                if (domainOnly && !g.insideDomain({i, j, k})) acc.setValueOff({i, j, k}, float(3 * dx));
-                else if (std::abs(d) < 3 * dx) acc.setValue({i, j, k}, float(d));
-                else acc.setValueOff({i, j, k}, float(d < 0 ? -3 * dx : 3 * dx));
+                if (domainOnly && !g.insideDomain({i, j, k}))
+                    acc.setValueOff({i, j, k}, float(3 * dx));
+                else if (std::abs(d) < 3 * dx)
+                    acc.setValue({i, j, k}, float(d));
+                else
+                    acc.setValueOff({i, j, k}, float(d < 0 ? -3 * dx : 3 * dx));
             }
     return phi;
 }
@@ -70,15 +73,14 @@ struct Stats {
 // κ against (dimension)/(R + φ) over the cells within one voxel of the surface whose
 // coordinate along `axis` (a cylinder's) is within `axialCells` of 0.
 // With `atSurface` the expectation is the surface's own dimension/R (averaged κ).
-Stats compare(const openvdb::FloatGrid& phi, const openvdb::FloatGrid& kappa, double dx,
-              double R, double dimension, int axis = -1, int axialCells = 0,
-              bool atSurface = false) {
+Stats compare(const openvdb::FloatGrid& phi, const openvdb::FloatGrid& kappa, double dx, double R,
+              double dimension, int axis = -1, int axialCells = 0, bool atSurface = false) {
     Stats s;
     auto k = kappa.getConstAccessor();
     for (auto it = phi.cbeginValueOn(); it; ++it) {
         if (std::abs(*it) >= dx) continue;
-        if (axis >= 0 && std::abs(kappa.transform().indexToWorld(it.getCoord())[axis]) >
-                             axialCells * dx)
+        if (axis >= 0 &&
+            std::abs(kappa.transform().indexToWorld(it.getCoord())[axis]) > axialCells * dx)
             continue;
         const double expected = dimension / (atSurface ? R : R + *it);
         float v = 0;
@@ -107,8 +109,9 @@ TEST(Curvature, SphereIsTwoOverR) {
         const auto phi = exactSdf(g, R, -1, openvdb::Vec3d(0.3 * dx, 0.1 * dx, 0));
         const auto kappa = computeCurvature(g, *phi, {});
         const Stats s = compare(*phi, *kappa, dx, R, 2, -1, 0, /*atSurface=*/true);
-        std::printf("sphere R = %d dx, fitted: mean kappa/(2/R) = %.4f, max error %.2f%% over %d cells\n", 8 << i,
-                    s.mean, 100 * s.maxRelErr, s.n);
+        std::printf(
+            "sphere R = %d dx, fitted: mean kappa/(2/R) = %.4f, max error %.2f%% over %d cells\n",
+            8 << i, s.mean, 100 * s.maxRelErr, s.n);
         ASSERT_GT(s.n, 100);
         EXPECT_NEAR(s.mean, 1.0, 0.01);
         EXPECT_LT(s.maxRelErr, 0.04);
@@ -123,8 +126,10 @@ TEST(Curvature, DifferencesAreTheLevelSetsCurvature) {
     p.fitRadius = 0;
     const auto kappa = computeCurvature(g, *phi, p);
     const Stats s = compare(*phi, *kappa, dx, R, 2);
-    std::printf("sphere R = 8 dx, differences: mean kappa/(2/(R+phi)) = %.4f, max error %.2f%% over %d cells\n",
-                s.mean, 100 * s.maxRelErr, s.n);
+    std::printf(
+        "sphere R = 8 dx, differences: mean kappa/(2/(R+phi)) = %.4f, max error %.2f%% over %d "
+        "cells\n",
+        s.mean, 100 * s.maxRelErr, s.n);
     ASSERT_GT(s.n, 100);
     EXPECT_NEAR(s.mean, 1.0, 0.01);
     EXPECT_LT(s.maxRelErr, 0.03);
@@ -147,8 +152,9 @@ TEST(Curvature, FitBesideADomainWallReadsTheMirrorImage) {
         ++s.n;
     }
     s.mean /= std::max(1, s.n);
-    std::printf("octant R = 8 dx, fitted: mean kappa/(2/R) = %.4f, max error %.2f%% over %d cells\n", s.mean,
-                100 * s.maxRelErr, s.n);
+    std::printf(
+        "octant R = 8 dx, fitted: mean kappa/(2/R) = %.4f, max error %.2f%% over %d cells\n",
+        s.mean, 100 * s.maxRelErr, s.n);
     ASSERT_GT(s.n, 50);
     EXPECT_NEAR(s.mean, 1.0, 0.01);
     EXPECT_LT(s.maxRelErr, 0.04);
@@ -159,7 +165,8 @@ TEST(Curvature, CylinderIsOneOverR) {
     const GridGeometry g = geometryAround(12 * dx, dx);
     const auto phi = exactSdf(g, R, /*axis=*/2);
     const auto kappa = computeCurvature(g, *phi, {});
-    const Stats s = compare(*phi, *kappa, dx, R, 1, /*axis=*/2, /*axialCells=*/10, /*atSurface=*/true);
+    const Stats s =
+        compare(*phi, *kappa, dx, R, 1, /*axis=*/2, /*axialCells=*/10, /*atSurface=*/true);
     std::printf("cylinder R = 8 dx, fitted: mean kappa/(1/R) = %.4f, max error %.2f%%\n", s.mean,
                 100 * s.maxRelErr);
     ASSERT_GT(s.n, 100);
@@ -175,9 +182,10 @@ TEST(Curvature, ConcaveCylinderIsMinusOneOverR) {
     for (auto it = phi->beginValueOn(); it; ++it) it.setValue(-*it);
     openvdb::tools::changeBackground(phi->tree(), -phi->background());
     const auto kappa = computeCurvature(g, *phi, {});
-    const Stats s = compare(*phi, *kappa, dx, -R, 1, /*axis=*/2, /*axialCells=*/10, /*atSurface=*/true);
-    std::printf("concave cylinder R = 7 dx, fitted: mean kappa/(-1/R) = %.4f, max error %.2f%%\n", s.mean,
-                100 * s.maxRelErr);
+    const Stats s =
+        compare(*phi, *kappa, dx, -R, 1, /*axis=*/2, /*axialCells=*/10, /*atSurface=*/true);
+    std::printf("concave cylinder R = 7 dx, fitted: mean kappa/(-1/R) = %.4f, max error %.2f%%\n",
+                s.mean, 100 * s.maxRelErr);
     ASSERT_GT(s.n, 100);
     EXPECT_NEAR(s.mean, 1.0, 0.01);
     EXPECT_LT(s.maxRelErr, 0.04);
@@ -192,7 +200,8 @@ TEST(Curvature, ClampedAtLimitOverDx) {
     p.limit = 1.5;
     const auto kappa = computeCurvature(g, *phi, p);
     double maxAbs = 0;
-    for (auto it = kappa->cbeginValueOn(); it; ++it) maxAbs = std::max(maxAbs, double(std::abs(*it)));
+    for (auto it = kappa->cbeginValueOn(); it; ++it)
+        maxAbs = std::max(maxAbs, double(std::abs(*it)));
     EXPECT_LE(maxAbs, 1.5 / dx * (1 + 1e-6));
     EXPECT_GE(maxAbs, 1.5 / dx * (1 - 1e-6));  // the clamp is reached: unclamped is 4/dx
 }
@@ -208,8 +217,9 @@ TEST(Curvature, SmoothingKeepsSphereCurvature) {
     p.fitRadius = 0;
     const auto kappa = computeCurvature(g, *phi, p);
     const Stats s = compare(*phi, *kappa, dx, R, 2);
-    std::printf("sphere R = 8 dx, 1 smoothing pass: mean kappa/(2/(R+phi)) = %.4f, max error %.2f%%\n",
-                s.mean, 100 * s.maxRelErr);
+    std::printf(
+        "sphere R = 8 dx, 1 smoothing pass: mean kappa/(2/(R+phi)) = %.4f, max error %.2f%%\n",
+        s.mean, 100 * s.maxRelErr);
     EXPECT_NEAR(s.mean, 1.0, 0.05);
 }
 
@@ -217,7 +227,10 @@ namespace {
 
 // κ⊥ (levelset/curvature.h) on the cells it is given for a wetting half-space y ≥ −3 dx
 // cutting the exact SDF `phi`, in units of 1/R: {mean, least, largest, cells}.
-struct AcrossStats { double mean = 0, least = INFINITY, largest = -INFINITY; int n = 0; };
+struct AcrossStats {
+    double mean = 0, least = INFINITY, largest = -INFINITY;
+    int n = 0;
+};
 
 AcrossStats curvatureAcrossTheWall(const GridGeometry& g, const openvdb::FloatGrid& phi, double R,
                                    const CurvatureParams& params = {}) {
@@ -251,25 +264,34 @@ TEST(Curvature, AcrossAWallIsTheNormalCurvaturePerpendicularToTheContactLine) {
     // wherever the fit does not run): both are the ghosts' correction (fluid_sdf.h).
     const double dx = 1e-4, R = 8 * dx;
     const GridGeometry g = geometryAround(12 * dx, dx);
-    struct Shape { const char* name; int axis; double expected; };
+    struct Shape {
+        const char* name;
+        int axis;
+        double expected;
+    };
     for (const int fitRadius : {2, 0}) {
         CurvatureParams params;
         params.fitRadius = fitRadius;
-        for (const Shape& shape : {Shape{"cylinder lying on the wall", 2, 1.0},
-                                   Shape{"sphere cut by the wall", -1, 1.0},
-                                   Shape{"cylinder standing on the wall", 1, 0.0}}) {
+        for (const Shape& shape :
+             {Shape{"cylinder lying on the wall", 2, 1.0}, Shape{"sphere cut by the wall", -1, 1.0},
+              Shape{"cylinder standing on the wall", 1, 0.0}}) {
             const auto phi = exactSdf(g, R, shape.axis, openvdb::Vec3d(0.3 * dx, 0.1 * dx, 0));
             const AcrossStats s = curvatureAcrossTheWall(g, *phi, R, params);
-            std::printf("%s, R = 8 dx, fit radius %d: kappa_perp R mean %.4f (exact %.0f), "
-                        "range [%.4f, %.4f] over %d cells\n",
-                        shape.name, fitRadius, s.mean, shape.expected, s.least, s.largest, s.n);
+            std::printf(
+                "%s, R = 8 dx, fit radius %d: kappa_perp R mean %.4f (exact %.0f), "
+                "range [%.4f, %.4f] over %d cells\n",
+                shape.name, fitRadius, s.mean, shape.expected, s.least, s.largest, s.n);
             ASSERT_GT(s.n, 50) << shape.name;
             if (shape.expected == 0) {
-                EXPECT_LT(std::max(-s.least, s.largest), 0.05) << shape.name << ", fit radius " << fitRadius;
+                EXPECT_LT(std::max(-s.least, s.largest), 0.05)
+                    << shape.name << ", fit radius " << fitRadius;
             } else {
-                EXPECT_NEAR(s.mean, shape.expected, 0.02) << shape.name << ", fit radius " << fitRadius;
-                EXPECT_GT(s.least, shape.expected - 0.12) << shape.name << ", fit radius " << fitRadius;
-                EXPECT_LT(s.largest, shape.expected + 0.12) << shape.name << ", fit radius " << fitRadius;
+                EXPECT_NEAR(s.mean, shape.expected, 0.02)
+                    << shape.name << ", fit radius " << fitRadius;
+                EXPECT_GT(s.least, shape.expected - 0.12)
+                    << shape.name << ", fit radius " << fitRadius;
+                EXPECT_LT(s.largest, shape.expected + 0.12)
+                    << shape.name << ", fit radius " << fitRadius;
             }
         }
     }
@@ -296,11 +318,12 @@ TEST(Curvature, ThinStreamsAndDropletsStayConvex) {
             const double mean = st.mean, least = st.least;
             const int n = st.n;
             const char* shape = axis < 0 ? "sphere" : "cylinder";
-            std::printf("%s R = %.1f dx: %d cells, mean kappa R/%g = %.3f, least %.3f\n", shape, Rv, n,
-                        dimension, mean, least);
+            std::printf("%s R = %.1f dx: %d cells, mean kappa R/%g = %.3f, least %.3f\n", shape, Rv,
+                        n, dimension, mean, least);
             ASSERT_GT(n, 20) << shape << " R = " << Rv;
             EXPECT_GT(least, 0.0) << shape << " R = " << Rv << " dx";
-            if (Rv >= 1.5) EXPECT_NEAR(mean, 1.0, Rv >= 4 ? 0.01 : 0.25) << shape << " R = " << Rv << " dx";
+            if (Rv >= 1.5)
+                EXPECT_NEAR(mean, 1.0, Rv >= 4 ? 0.01 : 0.25) << shape << " R = " << Rv << " dx";
         }
     }
 }

@@ -39,10 +39,11 @@ fluid:
     });
     const double liquidDrift = sim.liquidVolume() / liquid0 - 1;
     const double drift = sim.fluidVolume() / v0 - 1;
-    std::printf("dam break: liquid %.4g -> %.4g m^3 (%+.2f%%, worst during the run %.1f%%); "
-                "level set %.4g -> %.4g m^3 (%+.2f%%, worst %.1f%%)\n",
-                liquid0, sim.liquidVolume(), 100 * liquidDrift, 100 * worstLiquid, v0,
-                sim.fluidVolume(), 100 * drift, 100 * worst);
+    std::printf(
+        "dam break: liquid %.4g -> %.4g m^3 (%+.2f%%, worst during the run %.1f%%); "
+        "level set %.4g -> %.4g m^3 (%+.2f%%, worst %.1f%%)\n",
+        liquid0, sim.liquidVolume(), 100 * liquidDrift, 100 * worstLiquid, v0, sim.fluidVolume(),
+        100 * drift, 100 * worst);
     const double particleLoss = 1 - double(sim.particles().size()) / n0;
     std::printf("dam break: particles %.0f -> %zu (%.2f%% lost)\n", n0, sim.particles().size(),
                 100 * particleLoss);

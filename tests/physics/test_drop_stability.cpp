@@ -42,7 +42,8 @@ using namespace capillary;
 TEST(CubeRelaxation, VolumeKeptAndKineticEnergyDecays) {
     const double a = 0.0016, dx = a / 8;  // the cube [−a, a]³, whole (header)
     Simulation sim(test::sceneFrom(test::dropScene(
-        -2.5 * a, 2.5 * a, dx, fmt::format("    - box: {{min: [{0}, {0}, {0}], max: [{1}, {1}, {1}]}}", -a, a))));
+        -2.5 * a, 2.5 * a, dx,
+        fmt::format("    - box: {{min: [{0}, {0}, {0}], max: [{1}, {1}, {1}]}}", -a, a))));
     test::runSubsteps(sim, 1);
     const double v0 = sim.fluidVolume(), liquid0 = sim.liquidVolume();
     std::vector<double> ke;
@@ -55,9 +56,10 @@ TEST(CubeRelaxation, VolumeKeptAndKineticEnergyDecays) {
     const size_t third = ke.size() / 3;
     const double early = *std::max_element(ke.begin(), ke.end() - long(third));
     const double late = *std::max_element(ke.end() - long(third), ke.end());
-    std::printf("cube: liquid volume drift at most %.2f%%, level set at most %.2f%%; kinetic "
-                "energy peak %.3g J, last third peak %.3g J (%.0f%%); t = %.1f ms\n",
-                100 * worstLiquid, 100 * worstVolume, early, late, 100 * late / early, 1e3 * sim.time());
+    std::printf(
+        "cube: liquid volume drift at most %.2f%%, level set at most %.2f%%; kinetic "
+        "energy peak %.3g J, last third peak %.3g J (%.0f%%); t = %.1f ms\n",
+        100 * worstLiquid, 100 * worstVolume, early, late, 100 * late / early, 1e3 * sim.time());
     EXPECT_LT(worstLiquid, 0.02);
     EXPECT_LT(worstVolume, 0.07);
     EXPECT_LT(late, early);
@@ -72,15 +74,16 @@ TEST(StaticDrop, BoundedForTwoThousandSubsteps) {
     test::runSubsteps(sim, 1);
     const double v0 = sim.fluidVolume();
     test::runSubsteps(sim, 2000, [&](const SubstepStats& s) {
-        (s.step <= 200 ? earlyPeak : latePeak) = std::max(s.step <= 200 ? earlyPeak : latePeak,
-                                                          s.kineticEnergy);
+        (s.step <= 200 ? earlyPeak : latePeak) =
+            std::max(s.step <= 200 ? earlyPeak : latePeak, s.kineticEnergy);
         worstVolume = std::max(worstVolume, std::abs(s.volume / v0 - 1));
         ASSERT_TRUE(std::isfinite(s.kineticEnergy)) << "substep " << s.step;
     });
-    std::printf("static drop, 2000 substeps (%.1f ms): kinetic energy peak %.3g J in the first "
-                "200, %.3g J after; volume drift at most %.2f%%; U* at the end %.3g\n",
-                1e3 * sim.time(), earlyPeak, latePeak, 100 * worstVolume,
-                test::spuriousCurrent(sim.maxParticleSpeed(), 2 * R));
+    std::printf(
+        "static drop, 2000 substeps (%.1f ms): kinetic energy peak %.3g J in the first "
+        "200, %.3g J after; volume drift at most %.2f%%; U* at the end %.3g\n",
+        1e3 * sim.time(), earlyPeak, latePeak, 100 * worstVolume,
+        test::spuriousCurrent(sim.maxParticleSpeed(), 2 * R));
     EXPECT_LT(latePeak, earlyPeak);
     EXPECT_LT(worstVolume, 0.02);
 }

@@ -46,7 +46,8 @@ fluid:
   emitters:
     - box: {{min: [0.008, 0.012, 0.003], max: [0.012, 0.016, 0.007], velocity: [0, -0.05, 0],
             start: {}, end: {}, rate: {}}}
-)", start, end, Q));
+)",
+                                                    start, end, Q));
     Simulation sim(scene);  // no bodies: the initial projection runs on no particles
     EXPECT_EQ(sim.particles().size(), 0u);
     EXPECT_EQ(sim.fluidVolume(), 0.0);
@@ -74,10 +75,11 @@ fluid:
         }
         t0 = t1;
     });
-    std::printf("box emitter: %zu particles x Vp = %.6g m^3 vs Q T = %.6g m^3 (%+.3g particles), "
-                "worst |N Vp - Q t| over %d substeps %.3g particles\n",
-                emitted, emitted * Vp, Q * (end - start), (emitted * Vp - Q * (end - start)) / Vp,
-                substeps, worst / Vp);
+    std::printf(
+        "box emitter: %zu particles x Vp = %.6g m^3 vs Q T = %.6g m^3 (%+.3g particles), "
+        "worst |N Vp - Q t| over %d substeps %.3g particles\n",
+        emitted, emitted * Vp, Q * (end - start), (emitted * Vp - Q * (end - start)) / Vp, substeps,
+        worst / Vp);
     EXPECT_LT(std::abs(emitted * Vp - Q * (end - start)), Vp);
     EXPECT_LT(worst, Vp);
     EXPECT_EQ(outside, 0u);
@@ -97,7 +99,8 @@ fluid:
     - sphere: {{center: [0, 0.01, 0.01], radius: 0.005, end: {}, rate: {}}}
 colliders:
   - box: {{min: [-0.01, -0.01, -0.01], max: [0.03, 0.009, 0.03]}}
-)", T, Q));
+)",
+                                                    T, Q));
     Simulation sim(scene);
     const double dx = 0.002, Vp = dx * dx * dx / 8;
     const Shape& ball = scene.fluid.emitters[0].shape;
@@ -131,7 +134,8 @@ fluid:
             end: {}, rate: {}}}
 colliders:
   - box: {{min: [0.01, -0.01, -0.01], max: [0.02, 0.008, 0.02]}}
-)", settled, T, Q));
+)",
+                                                    settled, T, Q));
     Simulation sim(scene);
     const double dx = 0.002, Vp = dx * dx * dx / 8;
     size_t emitted = 0, inside = 0;
@@ -145,12 +149,13 @@ colliders:
         }
     });
     const double V = sim.fluidVolume(), exact = Q * T;
-    std::printf("pour: emitted %zu particles (%+.3g particles from Q T), %zu particles at the "
-                "end (x Vp %+.2f%%), settled level-set volume %.4g m^3 vs Q T = %.4g m^3 "
-                "(%+.2f%%), max speed %.3g m/s, min phi_s %.3g dx\n",
-                emitted, (emitted * Vp - exact) / Vp, sim.particles().size(),
-                100 * (sim.particles().size() * Vp / exact - 1), V, exact, 100 * (V / exact - 1),
-                sim.maxParticleSpeed(), minPhi / dx);
+    std::printf(
+        "pour: emitted %zu particles (%+.3g particles from Q T), %zu particles at the "
+        "end (x Vp %+.2f%%), settled level-set volume %.4g m^3 vs Q T = %.4g m^3 "
+        "(%+.2f%%), max speed %.3g m/s, min phi_s %.3g dx\n",
+        emitted, (emitted * Vp - exact) / Vp, sim.particles().size(),
+        100 * (sim.particles().size() * Vp / exact - 1), V, exact, 100 * (V / exact - 1),
+        sim.maxParticleSpeed(), minPhi / dx);
     EXPECT_LT(std::abs(emitted * Vp - exact), Vp);
     EXPECT_NEAR(V / exact, 1.0, 0.20);
     EXPECT_LT(std::abs(sim.particles().size() * Vp - exact), Vp);

@@ -23,7 +23,6 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-
 using namespace capillary;
 
 namespace {
@@ -38,7 +37,8 @@ std::string meshCollider(const std::string& file, const std::string& keyframes) 
 std::string translationKeyframes(double v0, double a, double end, double step) {
     std::string k;
     for (double t = 0; t <= end + 1e-12; t += step)
-        k += fmt::format("        - {{time: {:.6f}, translation: [{:.9f}, 0, 0]}}\n", t, v0 * t + 0.5 * a * t * t);
+        k += fmt::format("        - {{time: {:.6f}, translation: [{:.9f}, 0, 0]}}\n", t,
+                         v0 * t + 0.5 * a * t * t);
     return k;
 }
 
@@ -46,12 +46,18 @@ std::string translationKeyframes(double v0, double a, double end, double step) {
 // y ∈ [5, 10] mm, z ∈ [0, 8] mm, clear of the domain walls (whose tangential velocity
 // ghost is zero: README, limitations).
 std::string trayScene(double v0, double a, double end) {
-    const std::string k = a == 0 ? translationKeyframes(v0, 0, end, end) : translationKeyframes(v0, a, end, 1.0 / 480);
-    const std::string floor = writeBoxMeshFile("tray-floor.off", {-0.004, 0.002, -0.003}, {0.024, 0.005, 0.011});
-    const std::string left = writeBoxMeshFile("tray-left.off", {-0.004, 0.002, -0.003}, {0.0, 0.014, 0.011});
-    const std::string right = writeBoxMeshFile("tray-right.off", {0.020, 0.002, -0.003}, {0.024, 0.014, 0.011});
-    const std::string back = writeBoxMeshFile("tray-back.off", {-0.004, 0.002, -0.003}, {0.024, 0.014, 0.0});
-    const std::string front = writeBoxMeshFile("tray-front.off", {-0.004, 0.002, 0.008}, {0.024, 0.014, 0.011});
+    const std::string k = a == 0 ? translationKeyframes(v0, 0, end, end)
+                                 : translationKeyframes(v0, a, end, 1.0 / 480);
+    const std::string floor =
+        writeBoxMeshFile("tray-floor.off", {-0.004, 0.002, -0.003}, {0.024, 0.005, 0.011});
+    const std::string left =
+        writeBoxMeshFile("tray-left.off", {-0.004, 0.002, -0.003}, {0.0, 0.014, 0.011});
+    const std::string right =
+        writeBoxMeshFile("tray-right.off", {0.020, 0.002, -0.003}, {0.024, 0.014, 0.011});
+    const std::string back =
+        writeBoxMeshFile("tray-back.off", {-0.004, 0.002, -0.003}, {0.024, 0.014, 0.0});
+    const std::string front =
+        writeBoxMeshFile("tray-front.off", {-0.004, 0.002, 0.008}, {0.024, 0.014, 0.011});
     return fmt::format(R"(
 domain: {{min: [-0.01, 0, -0.005], max: [0.29, 0.02, 0.013], dx: 0.001}}
 time: {{end: {}, fps: 24}}
@@ -61,8 +67,8 @@ fluid:
 colliders:
 )",
                        end, v0) +
-           meshCollider(floor, k) + meshCollider(left, k) + meshCollider(right, k) + meshCollider(back, k) +
-           meshCollider(front, k);
+           meshCollider(floor, k) + meshCollider(left, k) + meshCollider(right, k) +
+           meshCollider(back, k) + meshCollider(front, k);
 }
 
 struct Carried {
@@ -100,12 +106,15 @@ TEST(MovingCollider, TranslatingTrayCarriesPuddleAtRest) {
     // cfl 1, 4.2 mm/s at 0.5).
     const double U = 0.5, end = 0.5, cfl = 0.5;
     const Carried rest = runTray(0, 0, end, cfl), moving = runTray(U, 0, end, cfl);
-    std::printf("tray at rest, %.1f s, %d substeps: speed max %.3g m/s, rms %.3g m/s\n", end, rest.substeps,
-                rest.maxRelativeSpeed, rest.rmsRelativeSpeed);
-    std::printf("tray at %.2f m/s, %.1f s, %d substeps: speed relative to the tray max %.3g m/s (%.2f%% of U), "
-                "rms %.3g m/s (%.2f%% of U), mean u %.5f m/s, %zu particle-substeps inside a solid\n",
-                U, end, moving.substeps, moving.maxRelativeSpeed, 100 * moving.maxRelativeSpeed / U,
-                moving.rmsRelativeSpeed, 100 * moving.rmsRelativeSpeed / U, moving.meanVelocity, moving.inside);
+    std::printf("tray at rest, %.1f s, %d substeps: speed max %.3g m/s, rms %.3g m/s\n", end,
+                rest.substeps, rest.maxRelativeSpeed, rest.rmsRelativeSpeed);
+    std::printf(
+        "tray at %.2f m/s, %.1f s, %d substeps: speed relative to the tray max %.3g m/s (%.2f%% of "
+        "U), "
+        "rms %.3g m/s (%.2f%% of U), mean u %.5f m/s, %zu particle-substeps inside a solid\n",
+        U, end, moving.substeps, moving.maxRelativeSpeed, 100 * moving.maxRelativeSpeed / U,
+        moving.rmsRelativeSpeed, 100 * moving.rmsRelativeSpeed / U, moving.meanVelocity,
+        moving.inside);
     // The issue's bound: every particle's speed relative to the tray under 1% of U after
     // 0.5 s. Measured 2026-12-17: max 0.87%, rms 0.18% of U (0.76%, 0.14% at rest). With
     // the linear continuation of the velocity into the solids that the free-slip ghost
@@ -121,10 +130,11 @@ TEST(MovingCollider, TranslatingTrayCarriesPuddleAtRest) {
 TEST(MovingCollider, AcceleratingTrayCarriesPuddleWithNoParticleInside) {
     const double a = 2.0, end = 0.5;
     const Carried c = runTray(0, a, end, 1.0);
-    std::printf("tray accelerating at %.1f m/s^2 for %.1f s (%d substeps): mean u %.4f m/s vs tray %.4f "
-                "(%.2f%%), max relative speed %.3g m/s, %zu particle-substeps inside a solid\n",
-                a, end, c.substeps, c.meanVelocity, a * end, 100 * (c.meanVelocity / (a * end) - 1),
-                c.maxRelativeSpeed, c.inside);
+    std::printf(
+        "tray accelerating at %.1f m/s^2 for %.1f s (%d substeps): mean u %.4f m/s vs tray %.4f "
+        "(%.2f%%), max relative speed %.3g m/s, %zu particle-substeps inside a solid\n",
+        a, end, c.substeps, c.meanVelocity, a * end, 100 * (c.meanVelocity / (a * end) - 1),
+        c.maxRelativeSpeed, c.inside);
     EXPECT_NEAR(c.meanVelocity, a * end, 0.05 * a * end);
     EXPECT_EQ(c.inside, 0u);
 }
@@ -134,7 +144,8 @@ TEST(MovingCollider, ThinPlateSweepsThroughPoolWithoutLeaking) {
     // The plate reaches through the domain's ceiling, so water can pass it only through
     // it; removal by reseeding is off (max 64 per cell), so the particles behind the
     // plate can only grow by a leak.
-    const std::string plate = writeBoxMeshFile("plate.off", {x0 - dx, -0.005, -0.002}, {x0 + dx, 0.07, 0.010});
+    const std::string plate =
+        writeBoxMeshFile("plate.off", {x0 - dx, -0.005, -0.002}, {x0 + dx, 0.07, 0.010});
     const std::string yaml = fmt::format(R"(
 domain: {{min: [0, 0, 0], max: [0.08, 0.06, 0.008], dx: {}}}
 time: {{end: {}, fps: 240}}
@@ -163,10 +174,12 @@ colliders:
         for (const auto& x : P.position) inside += sim.solids().phi(openvdb::Vec3d(x)) < 0;
         maxBehind = std::max(maxBehind, behind(sim.time()));
     });
-    std::printf("plate 2 voxels thick at %.1f m/s, %d substeps (the plate moves <= %.2f voxels in one): "
-                "%zu particles behind it at the start, at most %zu later (%zu leaked), %zu particle-substeps "
-                "inside it\n",
-                speed, substeps, maxDisplacementVoxels, behind0, maxBehind, maxBehind - behind0, inside);
+    std::printf(
+        "plate 2 voxels thick at %.1f m/s, %d substeps (the plate moves <= %.2f voxels in one): "
+        "%zu particles behind it at the start, at most %zu later (%zu leaked), %zu "
+        "particle-substeps "
+        "inside it\n",
+        speed, substeps, maxDisplacementVoxels, behind0, maxBehind, maxBehind - behind0, inside);
     EXPECT_LE(maxDisplacementVoxels, sim.scene().solver.cfl + 1e-9);
     EXPECT_EQ(maxBehind, behind0);
     EXPECT_EQ(inside, 0u);

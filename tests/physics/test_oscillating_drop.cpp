@@ -28,11 +28,14 @@ using namespace capillary;
 
 namespace {
 
-struct DampedCosine { double omega = 0, gamma = 0; };
+struct DampedCosine {
+    double omega = 0, gamma = 0;
+};
 
 // The (ω, γ) of m + e^(−γt)(a cos ωt + b sin ωt) closest to d(t) in least squares, ω
 // scanned over [0.8, 1.2] ω0 in steps of 0.0005 ω0 and γ over [0, 0.4] ω0 in 0.01 ω0.
-DampedCosine fitDampedCosine(const std::vector<double>& t, const std::vector<double>& d, double omega0) {
+DampedCosine fitDampedCosine(const std::vector<double>& t, const std::vector<double>& d,
+                             double omega0) {
     DampedCosine best;
     double bestResidual = INFINITY;
     const size_t n = t.size();
@@ -62,7 +65,8 @@ DampedCosine fitDampedCosine(const std::vector<double>& t, const std::vector<dou
 
 TEST(OscillatingDrop, RayleighPeriodWithinFivePercentAtSixteenCellsPerRadius) {
     const double R = 0.002, dx = R / 16;
-    const double rayleigh = 2 * M_PI * std::sqrt(test::kWaterRho * R * R * R / (8 * test::kWaterSigma));
+    const double rayleigh =
+        2 * M_PI * std::sqrt(test::kWaterRho * R * R * R / (8 * test::kWaterSigma));
     // In the octant the sphere at +0.1 R and its mirror image across y = 0 form the union.
     Simulation sim(test::sceneFrom(test::octantScene(
         1.6 * R, dx,
@@ -75,10 +79,11 @@ TEST(OscillatingDrop, RayleighPeriodWithinFivePercentAtSixteenCellsPerRadius) {
     }
     const DampedCosine fit = fitDampedCosine(t, d, 2 * M_PI / rayleigh);
     const double period = 2 * M_PI / fit.omega;
-    std::printf("R/dx = 16: initial deformation %.3f R; period %.2f ms vs Rayleigh %.2f ms (%+.2f%%), "
-                "damping gamma/omega %.3f, %lld substeps\n",
-                d.front() / R, 1e3 * period, 1e3 * rayleigh, 100 * (period / rayleigh - 1),
-                fit.gamma / fit.omega, static_cast<long long>(sim.step()));
+    std::printf(
+        "R/dx = 16: initial deformation %.3f R; period %.2f ms vs Rayleigh %.2f ms (%+.2f%%), "
+        "damping gamma/omega %.3f, %lld substeps\n",
+        d.front() / R, 1e3 * period, 1e3 * rayleigh, 100 * (period / rayleigh - 1),
+        fit.gamma / fit.omega, static_cast<long long>(sim.step()));
     const double w = fit.omega * rayleigh / (2 * M_PI);
     EXPECT_TRUE(w > 0.801 && w < 1.199) << "the fit reached its scan's edge: omega/omega0 = " << w;
     EXPECT_NEAR(period / rayleigh, 1.0, 0.05);

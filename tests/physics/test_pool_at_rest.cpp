@@ -38,9 +38,8 @@ TEST(PoolAtRest, StaysAtRestForOneSecond) {
     const double h0 = surfaceHeight(sim, 0.021, 0.011);
     ASSERT_GT(h0, 0);
     double maxSpeed = 0;
-    test::runUntil(sim, 1.0, [&](const SubstepStats& s) {
-        maxSpeed = std::max(maxSpeed, s.maxSpeed);
-    });
+    test::runUntil(sim, 1.0,
+                   [&](const SubstepStats& s) { maxSpeed = std::max(maxSpeed, s.maxSpeed); });
     const double h1 = surfaceHeight(sim, 0.021, 0.011);
     EXPECT_LT(sim.maxParticleSpeed(), 0.01 * std::sqrt(g * H));
     EXPECT_NEAR(h1, h0, 0.5 * dx);

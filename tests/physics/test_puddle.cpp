@@ -34,9 +34,9 @@ namespace capillary {
 namespace {
 
 constexpr double kSigma = test::kWaterSigma, kRho = test::kWaterRho;
-constexpr double kCapillaryLength = 1e-3;  // m
+constexpr double kCapillaryLength = 1e-3;                                     // m
 constexpr double kG = kSigma / (kRho * kCapillaryLength * kCapillaryLength);  // 72 m/s²
-constexpr double kHalfWidth = 5e-3;        // m, the initial half-width of the ridge
+constexpr double kHalfWidth = 5e-3;  // m, the initial half-width of the ridge
 constexpr double kDeg = M_PI / 180;
 
 double flatTopHeight(double theta) { return 2 * kCapillaryLength * std::sin(0.5 * theta); }
@@ -52,8 +52,9 @@ struct Ridge {
 
     // The surface's height at x (m; 0 beyond the edge), linear between the RK4 steps.
     double heightAt(double x) const {
-        const auto it = std::lower_bound(profile.begin(), profile.end(), x,
-                                         [](const std::array<double, 2>& p, double v) { return p[0] < v; });
+        const auto it =
+            std::lower_bound(profile.begin(), profile.end(), x,
+                             [](const std::array<double, 2>& p, double v) { return p[0] < v; });
         if (it == profile.end()) return 0;
         if (it == profile.begin()) return (*it)[1];
         const auto& a = *(it - 1);
@@ -64,10 +65,12 @@ struct Ridge {
 
 Ridge ridgeWithApexCurvature(double theta, double kappa0) {
     const double lc2 = kCapillaryLength * kCapillaryLength;
-    const double H = -kappa0 * lc2 + std::sqrt(kappa0 * kappa0 * lc2 * lc2 + 2 * lc2 * (1 - std::cos(theta)));
+    const double H =
+        -kappa0 * lc2 + std::sqrt(kappa0 * kappa0 * lc2 * lc2 + 2 * lc2 * (1 - std::cos(theta)));
     using State = std::array<double, 4>;  // x, y, φ, ∫ y dx
     auto rate = [&](const State& s) {
-        return State{std::cos(s[2]), -std::sin(s[2]), kappa0 + (H - s[1]) / lc2, s[1] * std::cos(s[2])};
+        return State{std::cos(s[2]), -std::sin(s[2]), kappa0 + (H - s[1]) / lc2,
+                     s[1] * std::cos(s[2])};
     };
     auto plus = [](State a, const State& b, double h) {
         for (int i = 0; i < 4; ++i) a[size_t(i)] += h * b[size_t(i)];
@@ -81,7 +84,8 @@ Ridge ridgeWithApexCurvature(double theta, double kappa0) {
         const State k1 = rate(s), k2 = rate(plus(s, k1, ds / 2)), k3 = rate(plus(s, k2, ds / 2)),
                     k4 = rate(plus(s, k3, ds));
         for (int j = 0; j < 4; ++j)
-            s[size_t(j)] += ds / 6 * (k1[size_t(j)] + 2 * k2[size_t(j)] + 2 * k3[size_t(j)] + k4[size_t(j)]);
+            s[size_t(j)] +=
+                ds / 6 * (k1[size_t(j)] + 2 * k2[size_t(j)] + 2 * k3[size_t(j)] + k4[size_t(j)]);
         r.profile.push_back({s[0], s[1]});
     }
     r.height = H;
@@ -151,7 +155,8 @@ TEST(PuddleReference, WideRidgeStandsAtTwiceTheCapillaryLengthTimesSinHalfTheta)
         // area the ridge's.
         double integral = 0;
         const int n = 20000;
-        for (int i = 0; i < n; ++i) integral += r.heightAt((i + 0.5) * r.halfWidth / n) * r.halfWidth / n;
+        for (int i = 0; i < n; ++i)
+            integral += r.heightAt((i + 0.5) * r.halfWidth / n) * r.halfWidth / n;
         EXPECT_NEAR(r.heightAt(r.halfWidth), 0, 1e-3 * H) << theta;
         EXPECT_NEAR(integral, area, 1e-4 * area) << theta;
     }
@@ -177,7 +182,8 @@ double contactLine(const Simulation& sim) {
     int n = 0;
     for (int k = 0; k < g.cells()[2]; ++k)
         for (int i = g.cells()[0] - 2; i >= 0; --i) {
-            const double a = acc.getValue(openvdb::Coord(i, j, k)), b = acc.getValue(openvdb::Coord(i + 1, j, k));
+            const double a = acc.getValue(openvdb::Coord(i, j, k)),
+                         b = acc.getValue(openvdb::Coord(i + 1, j, k));
             if (a < 0 && b >= 0) {
                 sum += g.cellCenter(openvdb::Coord(i, j, k))[0] + g.dx() * a / (a - b);
                 ++n;
@@ -192,8 +198,10 @@ PuddleRun relaxPuddle(double thetaDeg, double cellsPerLength, double end, double
     const double theta = thetaDeg * kDeg, dx = kCapillaryLength / cellsPerLength;
     const double lc = kCapillaryLength, depth = 4 * dx;
     // `advancing`: the box as tall as the flat top, so that the line must advance to rest.
-    const double h0 = flatTopHeight(theta) - (advancing ? 0 : lc * lc * std::sin(theta) / kHalfWidth);
-    const std::string yaml = fmt::format(R"(
+    const double h0 =
+        flatTopHeight(theta) - (advancing ? 0 : lc * lc * std::sin(theta) / kHalfWidth);
+    const std::string yaml =
+        fmt::format(R"(
 domain: {{min: [0, {0}, 0], max: [{1}, {2}, {3}], dx: {4}, walls: free_slip}}
 time: {{end: 1.0, fps: 1000}}
 gravity: [0, {5}, 0]
@@ -205,8 +213,8 @@ fluid:
 colliders:
   - box: {{min: [-0.001, -0.001, -0.001], max: [{9}, 0.0, {10}], contact_angle: {11}}}
 )",
-                                         -5 * dx, kHalfWidth + 2e-3, h0 + 1e-3, depth, dx, -kG, kSigma,
-                                         kHalfWidth, h0, kHalfWidth + 3e-3, depth + 0.001, thetaDeg, viscosity);
+                    -5 * dx, kHalfWidth + 2e-3, h0 + 1e-3, depth, dx, -kG, kSigma, kHalfWidth, h0,
+                    kHalfWidth + 3e-3, depth + 0.001, thetaDeg, viscosity);
     const auto t0 = std::chrono::steady_clock::now();
     Simulation sim(test::sceneFrom(yaml));
     const double v0 = sim.fluidVolume(), n0 = double(sim.particles().size());
@@ -249,16 +257,17 @@ colliders:
     r.referenceEdge = ref.halfWidth - 0.5 * dx / std::tan(theta);  // the ridge half a voxel up
     r.flatTop = flatTopHeight(theta);
     r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("puddle theta %.0f deg, l_c/dx %.0f, mu %g Pa s: top (x < %.1f mm) %.4f mm over the last "
-                "%.0f ms (the ridge of its area there %.4f mm, %+.2f%%: the edge holds %.2f deg; apex %.4f mm, "
-                "flat top %.4f mm), "
-                "edge half a voxel up %.3f mm (ridge %.3f mm), level-set volume %+.2f%% over the "
-                "window (largest drift %.2f%%), particles lost %.2f%%, wall %.0f s\n",
-                thetaDeg, cellsPerLength, viscosity, 0.5 * kHalfWidth * 1e3, r.height * 1e3, window * 1e3,
-                r.reference * 1e3, 100 * (r.height / r.reference - 1), r.angle, ref.height * 1e3,
-                r.flatTop * 1e3, r.edge * 1e3,
-                r.referenceEdge * 1e3, 100 * r.windowVolume, 100 * r.volumeDrift, 100 * r.particleLoss,
-                r.wallSeconds);
+    std::printf(
+        "puddle theta %.0f deg, l_c/dx %.0f, mu %g Pa s: top (x < %.1f mm) %.4f mm over the last "
+        "%.0f ms (the ridge of its area there %.4f mm, %+.2f%%: the edge holds %.2f deg; apex %.4f "
+        "mm, "
+        "flat top %.4f mm), "
+        "edge half a voxel up %.3f mm (ridge %.3f mm), level-set volume %+.2f%% over the "
+        "window (largest drift %.2f%%), particles lost %.2f%%, wall %.0f s\n",
+        thetaDeg, cellsPerLength, viscosity, 0.5 * kHalfWidth * 1e3, r.height * 1e3, window * 1e3,
+        r.reference * 1e3, 100 * (r.height / r.reference - 1), r.angle, ref.height * 1e3,
+        r.flatTop * 1e3, r.edge * 1e3, r.referenceEdge * 1e3, 100 * r.windowVolume,
+        100 * r.volumeDrift, 100 * r.particleLoss, r.wallSeconds);
     return r;
 }
 

@@ -74,12 +74,13 @@ CapHistory relax(double theta, double cellsPerRadius, double end, double window,
     });
     h.meanAngle /= h.samples;
     h.meanBase /= h.samples;
-    std::printf("sessile drop theta %.0f deg, R0/dx %.0f, mu %g Pa s: time-mean apparent angle %.2f deg, "
-                "base radius %.3f mm (cap of the same volume %.3f mm), level-set volume drift %.2f%%, "
-                "particles lost %.2f%%\n",
-                theta, cellsPerRadius, viscosity, h.meanAngle * 180 / M_PI, h.meanBase * 1e3,
-                test::capBaseRadius(2.0 / 3 * M_PI * kR0 * kR0 * kR0, theta * M_PI / 180) * 1e3,
-                100 * h.volumeDrift, 100 * h.particleLoss);
+    std::printf(
+        "sessile drop theta %.0f deg, R0/dx %.0f, mu %g Pa s: time-mean apparent angle %.2f deg, "
+        "base radius %.3f mm (cap of the same volume %.3f mm), level-set volume drift %.2f%%, "
+        "particles lost %.2f%%\n",
+        theta, cellsPerRadius, viscosity, h.meanAngle * 180 / M_PI, h.meanBase * 1e3,
+        test::capBaseRadius(2.0 / 3 * M_PI * kR0 * kR0 * kR0, theta * M_PI / 180) * 1e3,
+        100 * h.volumeDrift, 100 * h.particleLoss);
     return h;
 }
 
@@ -148,9 +149,11 @@ void runStable(double theta, double volumeReadingBound) {
         loss = std::max(loss, std::abs(1 - double(s.particles) / n0));
         ASSERT_TRUE(std::isfinite(s.kineticEnergy));
     });
-    std::printf("theta %.0f deg, max %d particles per cell, 2000 substeps (%.1f ms): max KE %.3g J "
-                "(bound %.3g J), particles lost %.2f%%, largest level-set volume drift %.2f%%\n",
-                theta, sim.scene().solver.maxParticlesPerCell, sim.time() * 1e3, keMax, bound, 100 * loss, 100 * drift);
+    std::printf(
+        "theta %.0f deg, max %d particles per cell, 2000 substeps (%.1f ms): max KE %.3g J "
+        "(bound %.3g J), particles lost %.2f%%, largest level-set volume drift %.2f%%\n",
+        theta, sim.scene().solver.maxParticlesPerCell, sim.time() * 1e3, keMax, bound, 100 * loss,
+        100 * drift);
     EXPECT_LT(keMax, bound);
     EXPECT_LT(loss, kLossBound);
     EXPECT_LT(drift, volumeReadingBound);

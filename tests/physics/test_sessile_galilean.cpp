@@ -61,8 +61,8 @@ GalileanRun runDrop(double U, double theta, double cellsPerRadius, double end, d
     const std::string plate = fmt::format(
         "  - mesh:\n      file: {}\n      contact_angle: {}\n      keyframes:\n"
         "        - {{time: 0}}\n        - {{time: {}, translation: [{}, 0, 0]}}\n",
-        test::writeBoxMeshFile(fmt::format("galilean-plate-{:.0f}.off", U * 1000), lo, hi), theta, end,
-        U * end);
+        test::writeBoxMeshFile(fmt::format("galilean-plate-{:.0f}.off", U * 1000), lo, hi), theta,
+        end, U * end);
     const std::string yaml = fmt::format(R"(
 domain: {{min: [{0}, {1}, {2}], max: [{3}, 0.0019, {4}], dx: {5}, walls: free_slip}}
 time: {{end: 1.0, fps: 1000}}
@@ -85,13 +85,14 @@ colliders:
         const double axis = x0 + U * s.time;  // the drop's axis in the plate's frame
         const double lag = test::particleCentroid(sim.particles())[0] - axis;
         if (std::fmod(s.time + 1e-9, 0.002) < 1e-8) {
-            std::printf("  U %.2f m/s, t %4.1f ms: centroid - plate frame %+.4f mm\n", U, s.time * 1e3,
-                        lag * 1e3);
+            std::printf("  U %.2f m/s, t %4.1f ms: centroid - plate frame %+.4f mm\n", U,
+                        s.time * 1e3, lag * 1e3);
             std::fflush(stdout);
         }
         if (s.time < end - window) return;
-        const test::SphericalCap cap = test::fitSphericalCap(
-            sim.fluidSdf(), sim.geometry(), /*wall=*/0.0, /*skip=*/2 * dx, /*axisX=*/axis, /*axisZ=*/0);
+        const test::SphericalCap cap =
+            test::fitSphericalCap(sim.fluidSdf(), sim.geometry(), /*wall=*/0.0, /*skip=*/2 * dx,
+                                  /*axisX=*/axis, /*axisZ=*/0);
         r.meanAngle += cap.angle();
         r.meanBase += cap.baseRadius();
         r.meanCentroidLag += lag;
@@ -102,13 +103,14 @@ colliders:
     r.meanBase /= r.samples;
     r.meanCentroidLag /= r.samples;
     r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("sessile drop theta %.0f deg, R0/dx %.0f, mesh plate moving with the drop, U = %.2f m/s, "
-                "%.0f ms (%d substeps), "
-                "window %.0f-%.0f ms: mean apparent angle %.2f deg, base %.3f mm; centroid - plate "
-                "frame: mean %+.4f mm, max %.4f mm (%.2f voxel); particles lost %.2f%%; %.0f s wall\n",
-                theta, cellsPerRadius, U, end * 1e3, r.substeps, (end - window) * 1e3, end * 1e3, r.meanAngle / kDeg,
-                r.meanBase * 1e3, r.meanCentroidLag * 1e3, r.maxCentroidLag * 1e3, r.maxCentroidLag / dx,
-                100 * r.particleLoss, r.wallSeconds);
+    std::printf(
+        "sessile drop theta %.0f deg, R0/dx %.0f, mesh plate moving with the drop, U = %.2f m/s, "
+        "%.0f ms (%d substeps), "
+        "window %.0f-%.0f ms: mean apparent angle %.2f deg, base %.3f mm; centroid - plate "
+        "frame: mean %+.4f mm, max %.4f mm (%.2f voxel); particles lost %.2f%%; %.0f s wall\n",
+        theta, cellsPerRadius, U, end * 1e3, r.substeps, (end - window) * 1e3, end * 1e3,
+        r.meanAngle / kDeg, r.meanBase * 1e3, r.meanCentroidLag * 1e3, r.maxCentroidLag * 1e3,
+        r.maxCentroidLag / dx, 100 * r.particleLoss, r.wallSeconds);
     return r;
 }
 

@@ -61,12 +61,15 @@ double arcRadius(const std::vector<double>& x, const std::vector<double>& h) {
     return bestR;
 }
 
-struct Meniscus { double apparentAngle, pressureAngle; };
+struct Meniscus {
+    double apparentAngle, pressureAngle;
+};
 
 // The half slot at `cells` across the gap w = 1 mm; the time mean of the column heights
 // over the second half of `end`, and the liquid's pressure at the end. `overrides` are
 // scene keys set on top (key=value, as capillary-run's --set).
-Meniscus settle(double theta, double cells, double end, const std::vector<std::string>& overrides = {}) {
+Meniscus settle(double theta, double cells, double end,
+                const std::vector<std::string>& overrides = {}) {
     const double gap = 0.001, dx = gap / cells, half = 0.5 * gap, plate = 20 * dx;
     const std::string yaml = fmt::format(R"(
 domain: {{min: [0, 0, 0], max: [{0}, 0.002, {1}], dx: {2}, walls: free_slip}}
@@ -101,11 +104,13 @@ colliders:
     m.pressureAngle = std::acos(std::min(1.0, -p * half / test::kWaterSigma)) * 180 / M_PI;
     std::string set;
     for (const std::string& o : overrides) set += " " + o;
-    std::printf("slot meniscus theta %.0f deg, %.0f cells across 1 mm, no gravity%s: arc radius %.4f mm "
-                "(exact %.4f), apparent angle %.2f deg; liquid pressure %.1f Pa (exact %.1f), "
-                "its angle %.2f deg\n",
-                theta, cells, set.c_str(), r * 1e3, half / std::cos(theta * M_PI / 180) * 1e3, m.apparentAngle,
-                p, -test::kWaterSigma * std::cos(theta * M_PI / 180) / half, m.pressureAngle);
+    std::printf(
+        "slot meniscus theta %.0f deg, %.0f cells across 1 mm, no gravity%s: arc radius %.4f mm "
+        "(exact %.4f), apparent angle %.2f deg; liquid pressure %.1f Pa (exact %.1f), "
+        "its angle %.2f deg\n",
+        theta, cells, set.c_str(), r * 1e3, half / std::cos(theta * M_PI / 180) * 1e3,
+        m.apparentAngle, p, -test::kWaterSigma * std::cos(theta * M_PI / 180) / half,
+        m.pressureAngle);
     return m;
 }
 

@@ -42,10 +42,11 @@ StaticDropResult runStaticDrop(double R, double cellsPerRadius) {
 void check(double cellsPerRadius, double tolerance) {
     const double R = 0.002, expected = 2 * test::kWaterSigma / R;
     const StaticDropResult r = runStaticDrop(R, cellsPerRadius);
-    std::printf("R/dx = %g: jump %.2f Pa vs 2 sigma/R = %.2f Pa (%+.2f%%); surface radius "
-                "%.4f mm (2 sigma/R_surface = %.2f Pa); U* = %.3g after 200 substeps\n",
-                cellsPerRadius, r.jump, expected, 100 * (r.jump / expected - 1),
-                1e3 * r.surfaceRadius, 2 * test::kWaterSigma / r.surfaceRadius, r.uStar);
+    std::printf(
+        "R/dx = %g: jump %.2f Pa vs 2 sigma/R = %.2f Pa (%+.2f%%); surface radius "
+        "%.4f mm (2 sigma/R_surface = %.2f Pa); U* = %.3g after 200 substeps\n",
+        cellsPerRadius, r.jump, expected, 100 * (r.jump / expected - 1), 1e3 * r.surfaceRadius,
+        2 * test::kWaterSigma / r.surfaceRadius, r.uStar);
     EXPECT_NEAR(r.jump / expected, 1.0, tolerance);
     EXPECT_LT(r.uStar, 1.0);
 }
@@ -67,9 +68,12 @@ TEST(StaticDrop, FittedCurvatureQuietsSpuriousCurrents) {
     const double R = 0.002, dx = R / 8, expected = 2 * test::kWaterSigma / R;
     const std::string yaml = test::octantScene(
         1.5 * R, dx, fmt::format("    - sphere: {{center: [0, 0, 0], radius: {}}}", R));
-    struct Run { double uStar = 0, earlyKe = 0, lateKe = 0, jump = 0; };
+    struct Run {
+        double uStar = 0, earlyKe = 0, lateKe = 0, jump = 0;
+    };
     auto run = [&](int radius) {
-        Simulation sim(test::sceneFrom(yaml, {fmt::format("fluid.curvature.fit_radius={}", radius)}));
+        Simulation sim(
+            test::sceneFrom(yaml, {fmt::format("fluid.curvature.fit_radius={}", radius)}));
         Run r;
         int n = 0;
         test::runSubsteps(sim, 400, [&](const SubstepStats& s) {
@@ -86,11 +90,12 @@ TEST(StaticDrop, FittedCurvatureQuietsSpuriousCurrents) {
         return r;
     };
     const Run differences = run(0), fitted = run(2);
-    std::printf("R/dx = 8, substeps 201-400: U* max %.3f differences, %.3f fitted; late/early KE "
-                "peak %.2f differences, %.2f fitted; jump %+.2f%% differences, %+.2f%% fitted\n",
-                differences.uStar, fitted.uStar, differences.lateKe / differences.earlyKe,
-                fitted.lateKe / fitted.earlyKe, 100 * (differences.jump / expected - 1),
-                100 * (fitted.jump / expected - 1));
+    std::printf(
+        "R/dx = 8, substeps 201-400: U* max %.3f differences, %.3f fitted; late/early KE "
+        "peak %.2f differences, %.2f fitted; jump %+.2f%% differences, %+.2f%% fitted\n",
+        differences.uStar, fitted.uStar, differences.lateKe / differences.earlyKe,
+        fitted.lateKe / fitted.earlyKe, 100 * (differences.jump / expected - 1),
+        100 * (fitted.jump / expected - 1));
     EXPECT_LT(3 * fitted.uStar, differences.uStar);
     EXPECT_LT(fitted.lateKe, fitted.earlyKe);
     EXPECT_NEAR(fitted.jump / expected, 1.0, 0.05);
@@ -119,6 +124,10 @@ void checkWholeDrop(double cellsPerRadius, double tolerance) {
     EXPECT_NEAR(jump / expected, 1.0, tolerance);
 }
 
-TEST(StaticDrop, WholeDropLaplacePressureWithinFivePercentAtEightCellsPerRadius) { checkWholeDrop(8, 0.05); }
+TEST(StaticDrop, WholeDropLaplacePressureWithinFivePercentAtEightCellsPerRadius) {
+    checkWholeDrop(8, 0.05);
+}
 
-TEST(StaticDrop, WholeDropLaplacePressureWithinTwoPercentAtSixteenCellsPerRadius) { checkWholeDrop(16, 0.02); }
+TEST(StaticDrop, WholeDropLaplacePressureWithinTwoPercentAtSixteenCellsPerRadius) {
+    checkWholeDrop(16, 0.02);
+}

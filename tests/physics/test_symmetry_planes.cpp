@@ -82,7 +82,8 @@ Mismatch compare(const Simulation& cut, const Simulation& whole, const openvdb::
         if (inside(it.getCoord()) && std::abs(phiC.getValue(it.getCoord())) < dx)
             r.curvature.add(*it, kW.getValue(it.getCoord() + shift));
     auto pW = whole.pressure().getConstAccessor();
-    for (auto it = cut.pressure().cbeginValueOn(); it; ++it) r.pressure.add(*it, pW.getValue(it.getCoord() + shift));
+    for (auto it = cut.pressure().cbeginValueOn(); it; ++it)
+        r.pressure.add(*it, pW.getValue(it.getCoord() + shift));
     for (int a = 0; a < 3; ++a) {
         auto uW = whole.velocity().comp[a]->getConstAccessor();
         for (auto it = cut.velocity().comp[a]->cbeginValueOn(); it; ++it)
@@ -121,9 +122,9 @@ Mismatch compare(const Simulation& cut, const Simulation& whole, const openvdb::
 // `mirrored` (else from −E), moving at `velocity`, against the whole drop in [−E, E]³.
 void checkMirror(const std::array<bool, 3>& mirrored, const openvdb::Vec3d& velocity) {
     const double R = 0.002, dx = R / 8, E = 1.5 * R;
-    const std::string drop = fmt::format(
-        "    - sphere: {{center: [0, 0, 0], radius: {}, velocity: [{}, {}, {}]}}", R,
-        velocity[0], velocity[1], velocity[2]);
+    const std::string drop =
+        fmt::format("    - sphere: {{center: [0, 0, 0], radius: {}, velocity: [{}, {}, {}]}}", R,
+                    velocity[0], velocity[1], velocity[2]);
     const std::vector<std::string> keys = {"solver.min_particles_per_cell=0",
                                            "solver.max_particles_per_cell=1000",
                                            "solver.pressure_rtol=1e-12"};
@@ -148,14 +149,15 @@ void checkMirror(const std::array<bool, 3>& mirrored, const openvdb::Vec3d& velo
         keWhole = whole.substep(ts).kineticEnergy / copies;
         m = compare(cut, whole, shift);
     }
-    std::printf("cut at x, y, z = %d %d %d, drop at (%g, %g, %g) m/s, after 5 substeps: kinetic "
-                "energy %.6g vs the whole's share %.6g J; worst differences: phi %.2g dx, "
-                "curvature %.2g of %.3g 1/m, pressure %.2g of %.3g Pa, faces %.2g of %.3g m/s, "
-                "particles %.2g of %.3g m/s and %.2g dx apart\n",
-                int(mirrored[0]), int(mirrored[1]), int(mirrored[2]), velocity[0], velocity[1],
-                velocity[2], keCut, keWhole, m.phi.worst, m.curvature.worst, m.curvature.scale,
-                m.pressure.worst, m.pressure.scale, m.face.worst, m.face.scale, m.particle.worst,
-                m.particle.scale, m.position.worst);
+    std::printf(
+        "cut at x, y, z = %d %d %d, drop at (%g, %g, %g) m/s, after 5 substeps: kinetic "
+        "energy %.6g vs the whole's share %.6g J; worst differences: phi %.2g dx, "
+        "curvature %.2g of %.3g 1/m, pressure %.2g of %.3g Pa, faces %.2g of %.3g m/s, "
+        "particles %.2g of %.3g m/s and %.2g dx apart\n",
+        int(mirrored[0]), int(mirrored[1]), int(mirrored[2]), velocity[0], velocity[1], velocity[2],
+        keCut, keWhole, m.phi.worst, m.curvature.worst, m.curvature.scale, m.pressure.worst,
+        m.pressure.scale, m.face.worst, m.face.scale, m.particle.worst, m.particle.scale,
+        m.position.worst);
     EXPECT_NEAR(keCut / keWhole, 1.0, 1e-4);
     EXPECT_LT(m.phi.worst, 1e-3);
     EXPECT_LT(m.curvature.worst, 1e-4 * m.curvature.scale);

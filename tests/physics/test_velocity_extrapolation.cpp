@@ -27,9 +27,9 @@ namespace capillary {
 namespace {
 
 constexpr double kDx = 1e-3;
-constexpr double kSurface = 0.010;  // m, the free surface's height
-constexpr double kFloorTop = 0.004;  // m, the floor's upper face (the first box)
-constexpr double kWallFront = 0.012; // m, the wall's front face (the second box)
+constexpr double kSurface = 0.010;    // m, the free surface's height
+constexpr double kFloorTop = 0.004;   // m, the floor's upper face (the first box)
+constexpr double kWallFront = 0.012;  // m, the wall's front face (the second box)
 
 Scene edgeScene() {
     return test::sceneFrom(fmt::format(R"(
@@ -37,7 +37,8 @@ domain: {{min: [0, 0, 0], max: [0.016, 0.016, 0.016], dx: {}}}
 colliders:
   - box: {{min: [-0.01, -0.01, -0.01], max: [0.03, {}, 0.03]}}
   - box: {{min: [-0.01, -0.01, {}], max: [0.03, 0.03, 0.03]}}
-)", kDx, kFloorTop, kWallFront));
+)",
+                                       kDx, kFloorTop, kWallFront));
 }
 
 struct EdgeSetup {
@@ -114,7 +115,8 @@ TEST(VelocityExtrapolation, AUniformStreamContinuesUniformIntoTheSolids) {
             ++solidFaces;
         }
     }
-    std::printf("faces within a voxel inside the solids %d, largest error %.3e m/s\n", solidFaces, worst);
+    std::printf("faces within a voxel inside the solids %d, largest error %.3e m/s\n", solidFaces,
+                worst);
     ASSERT_GT(solidFaces, 300);
     EXPECT_LT(worst, 1e-6);
 }
@@ -130,9 +132,10 @@ TEST(VelocityExtrapolation, InsideTheSolidsAShearAlongTheWallIsMirrored) {
     const double mirrored = shear * (kFloorTop + 0.5 * kDx);
     const int kEnd = int(kWallFront / kDx) - 2;  // clear of the wall
     const double worst = worstInRow(u, j, kEnd, [&](const openvdb::Coord&) { return mirrored; });
-    std::printf("floor faces half a voxel deep: %d, largest error against the mirror %.3e m/s "
-                "(mirror %.3f, linear continuation %.3f m/s)\n",
-                12 * (kEnd - 2), worst, mirrored, shear * (kFloorTop - 0.5 * kDx));
+    std::printf(
+        "floor faces half a voxel deep: %d, largest error against the mirror %.3e m/s "
+        "(mirror %.3f, linear continuation %.3f m/s)\n",
+        12 * (kEnd - 2), worst, mirrored, shear * (kFloorTop - 0.5 * kDx));
     EXPECT_LT(worst, 1e-6);
 }
 
@@ -142,9 +145,8 @@ TEST(VelocityExtrapolation, AboveTheFreeSurfaceALinearFieldContinues) {
     const MacVelocity u = extrapolatedShear(s, shear);
     // The x-faces one row above the surface, clear of the wall and the domain's sides.
     const int j = int(std::floor(kSurface / kDx));  // the first row of air cells
-    const double worst = worstInRow(u, j, 10, [&](const openvdb::Coord& c) {
-        return shear * s.g.faceCenter(c, 0)[1];
-    });
+    const double worst = worstInRow(
+        u, j, 10, [&](const openvdb::Coord& c) { return shear * s.g.faceCenter(c, 0)[1]; });
     std::printf("first air row: largest error of the continued shear %.3e m/s (values ~%.2f)\n",
                 worst, shear * kSurface);
     EXPECT_LT(worst, 1e-5);

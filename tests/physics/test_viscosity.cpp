@@ -53,7 +53,8 @@ double poiseuilleError(int cellsAcross) {
     const double dx = kGap / cellsAcross;
     const double x0 = 1.25 * dx, x1 = x0 + kGap;  // plate surfaces, off the face lattice
     const double width = x1 + 1.75 * dx;          // 3 cells beyond each plate surface
-    const std::string yaml = fmt::format(R"(
+    const std::string yaml =
+        fmt::format(R"(
 domain: {{min: [0, 0, 0], max: [{w}, {ymax}, {zmax}], dx: {dx}, walls: free_slip}}
 time: {{fps: 1000}}
 gravity: [0, -{g}, 0]
@@ -67,10 +68,10 @@ colliders:
   - box: {{min: [{x1}, -1, -1], max: [1, 1, 1]}}
 solver: {{viscosity_rtol: 1.0e-10, density_correction: 0}}
 )",
-        fmt::arg("w", width), fmt::arg("ymax", kSlab + 4 * kGap), fmt::arg("zmax", 4 * dx),
-        fmt::arg("dx", dx), fmt::arg("g", kG), fmt::arg("rho", kRho), fmt::arg("mu", kMu),
-        fmt::arg("y0", 2 * kGap), fmt::arg("y1", kSlab + 2 * kGap), fmt::arg("x0", x0),
-        fmt::arg("x1", x1));
+                    fmt::arg("w", width), fmt::arg("ymax", kSlab + 4 * kGap),
+                    fmt::arg("zmax", 4 * dx), fmt::arg("dx", dx), fmt::arg("g", kG),
+                    fmt::arg("rho", kRho), fmt::arg("mu", kMu), fmt::arg("y0", 2 * kGap),
+                    fmt::arg("y1", kSlab + 2 * kGap), fmt::arg("x0", x0), fmt::arg("x1", x1));
     // (density_correction 0: its target divergence would stir this slow flow, 1 mm/s.)
     Simulation sim(test::sceneFrom(yaml));
     test::runUntil(sim, 2e-3);  // 20 viscous times; the slab falls ~2 µm
@@ -90,14 +91,17 @@ solver: {{viscosity_rtol: 1.0e-10, density_correction: 0}}
         error = std::max(error, std::abs(down - exact) / exactPeak);
         peak = std::max(peak, down);
     }
-    std::printf("Poiseuille, %d cells across: peak %.4f mm/s (exact %.4f), max error %.2f%% "
-                "of the peak\n",
-                cellsAcross, 1e3 * peak, 1e3 * exactPeak, 100 * error);
+    std::printf(
+        "Poiseuille, %d cells across: peak %.4f mm/s (exact %.4f), max error %.2f%% "
+        "of the peak\n",
+        cellsAcross, 1e3 * peak, 1e3 * exactPeak, 100 * error);
     return error;
 }
 
 // L_z per particle, and ω_z = L_z / I_z, of the particles about their centroid.
-struct Spin { double L, omega; };
+struct Spin {
+    double L, omega;
+};
 Spin spinZ(const Particles& p) {
     const openvdb::Vec3d c = test::particleCentroid(p);
     double L = 0, I = 0;
@@ -111,12 +115,14 @@ Spin spinZ(const Particles& p) {
 }
 
 // Σ ½ ρ V_f u² over the faces of u (J).
-double faceKineticEnergy(const Simulation& sim, const MacVelocity& u, const ControlVolumeFractions& V) {
+double faceKineticEnergy(const Simulation& sim, const MacVelocity& u,
+                         const ControlVolumeFractions& V) {
     double ke = 0;
     for (int a = 0; a < 3; ++a) {
         auto vf = V.face[a]->getConstAccessor();
         for (auto it = u.comp[a]->cbeginValueOn(); it; ++it)
-            ke += 0.5 * sim.scene().fluid.density * vf.getValue(it.getCoord()) * double(*it) * double(*it);
+            ke += 0.5 * sim.scene().fluid.density * vf.getValue(it.getCoord()) * double(*it) *
+                  double(*it);
     }
     const double dx = sim.geometry().dx();
     return ke * dx * dx * dx;
@@ -133,7 +139,9 @@ fluid:
   viscosity: {mu}
   bodies:
     - sphere: {{center: [0, 0, 0], radius: {R}}}
-)", fmt::arg("L", 1.5 * R), fmt::arg("dx", dx), fmt::arg("mu", mu), fmt::arg("R", R))));
+)",
+                                               fmt::arg("L", 1.5 * R), fmt::arg("dx", dx),
+                                               fmt::arg("mu", mu), fmt::arg("R", R))));
     sim.substep({/*dt=*/dt, StepLimit::Cfl});  // builds φf, the band and the solids
     const GridGeometry& g = sim.geometry();
     MacVelocity u = sim.velocity().deepCopy();
@@ -145,7 +153,8 @@ fluid:
         }
     ViscosityInputs in = sim.viscosityInputs(dt);
     in.solve.rtol = 1e-10;
-    const ControlVolumeFractions V = ControlVolumeFractions::compute(g, *in.phi, *in.solids, *in.band);
+    const ControlVolumeFractions V =
+        ControlVolumeFractions::compute(g, *in.phi, *in.solids, *in.band);
     const double ke0 = faceKineticEnergy(sim, u, V);
     MacVelocity viscous = u.deepCopy();
     solveViscosity(in, viscous);
@@ -156,9 +165,10 @@ fluid:
     const double lamb = 20 * mu / (sim.scene().fluid.density * R * R);
     const double viscousRate = (ke0 - faceKineticEnergy(sim, viscous, V)) / (ke0 * dt) / lamb;
     const double projectedRate = (ke0 - faceKineticEnergy(sim, projected, V)) / (ke0 * dt) / lamb;
-    std::printf("uniform strain in a sphere, R/dx = %d: kinetic energy decay rate %+.2f%% of "
-                "20 mu/(rho R^2) after the viscous solve, %+.2f%% after the projection\n",
-                cellsPerRadius, 100 * (viscousRate - 1), 100 * (projectedRate - 1));
+    std::printf(
+        "uniform strain in a sphere, R/dx = %d: kinetic energy decay rate %+.2f%% of "
+        "20 mu/(rho R^2) after the viscous solve, %+.2f%% after the projection\n",
+        cellsPerRadius, 100 * (viscousRate - 1), 100 * (projectedRate - 1));
     return {viscousRate, projectedRate};
 }
 
@@ -196,9 +206,10 @@ fluid:
         for (int i = 0; i < 100; ++i)
             iterations = sim.substep({/*dt=*/2e-4, StepLimit::Cfl}).viscosityIterations;
         const Spin s1 = spinZ(sim.particles());
-        std::printf("spinning ball, mu = %g Pa s, 100 substeps: L per particle %.4f%%, omega "
-                    "%.3f%% (%d viscosity iterations in the last)\n",
-                    mu, 100 * (s1.L / s0.L - 1), 100 * (s1.omega / s0.omega - 1), iterations);
+        std::printf(
+            "spinning ball, mu = %g Pa s, 100 substeps: L per particle %.4f%%, omega "
+            "%.3f%% (%d viscosity iterations in the last)\n",
+            mu, 100 * (s1.L / s0.L - 1), 100 * (s1.omega / s0.omega - 1), iterations);
         return s1.L / s0.L;
     };
     const double inviscid = run(0), viscous = run(1.0);

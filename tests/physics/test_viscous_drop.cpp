@@ -67,19 +67,20 @@ double quadrupole(const Simulation& sim) {
 }
 
 struct Decay {
-    double rate;         // fitted β (1/s)
-    double thirdExtreme; // time of the extreme one period after t = 0 (s)
+    double rate;          // fitted β (1/s)
+    double thirdExtreme;  // time of the extreme one period after t = 0 (s)
 };
 
 // Fitted decay of the l = 2 quadrupole at viscosity mu, R/dx = 12.
 Decay measureDecay(double mu) {
     const double dx = kR / 12;
-    const test::DropMode exact = test::viscousDropMode(2, kR, test::kWaterRho, mu, test::kWaterSigma);
+    const test::DropMode exact =
+        test::viscousDropMode(2, kR, test::kWaterRho, mu, test::kWaterSigma);
     const double lamb = 5 * mu / (test::kWaterRho * kR * kR);
     Simulation sim(test::sceneFrom(
         test::octantScene(1.6 * kR, dx,
-                          fmt::format("    - sphere: {{center: [0, {}, 0], radius: {}}}",
-                                      0.1 * kR, 0.95258 * kR)),
+                          fmt::format("    - sphere: {{center: [0, {}, 0], radius: {}}}", 0.1 * kR,
+                                      0.95258 * kR)),
         {fmt::format("fluid.viscosity={}", mu), "domain.walls=free_slip"}));
     std::vector<double> t{0}, q{quadrupole(sim)};
     while (sim.time() < 1.2 * exact.period()) {
@@ -108,13 +109,14 @@ Decay measureDecay(double mu) {
     for (size_t k = 0; k < te.size(); ++k)
         sxy += (te[k] - mt) * (le[k] - ml), sxx += (te[k] - mt) * (te[k] - mt);
     const double rate = -sxy / sxx;
-    std::printf("l = 2 drop, mu = %.3g Pa s, R/dx = 12 (Oh %.3f): extremes at %.1f, %.1f, %.1f ms "
-                "(|Q|/Q0 1, %.3f, %.3f; exact period %.2f ms); decay rate %.1f 1/s vs exact %.2f "
-                "(%+.1f%%; Lamb %.1f), %lld substeps\n",
-                mu, mu / std::sqrt(test::kWaterRho * test::kWaterSigma * kR), 1e3 * te[0],
-                1e3 * te[1], 1e3 * te[2], std::exp(le[1] - le[0]), std::exp(le[2] - le[0]),
-                1e3 * exact.period(), rate, exact.decayRate, 100 * (rate / exact.decayRate - 1),
-                lamb, static_cast<long long>(sim.step()));
+    std::printf(
+        "l = 2 drop, mu = %.3g Pa s, R/dx = 12 (Oh %.3f): extremes at %.1f, %.1f, %.1f ms "
+        "(|Q|/Q0 1, %.3f, %.3f; exact period %.2f ms); decay rate %.1f 1/s vs exact %.2f "
+        "(%+.1f%%; Lamb %.1f), %lld substeps\n",
+        mu, mu / std::sqrt(test::kWaterRho * test::kWaterSigma * kR), 1e3 * te[0], 1e3 * te[1],
+        1e3 * te[2], std::exp(le[1] - le[0]), std::exp(le[2] - le[0]), 1e3 * exact.period(), rate,
+        exact.decayRate, 100 * (rate / exact.decayRate - 1), lamb,
+        static_cast<long long>(sim.step()));
     return {rate, te[2]};
 }
 
@@ -127,10 +129,11 @@ TEST(ViscousDrop, DecayFollowsTheExactNormalMode) {
     const Decay d1 = measureDecay(mu1), d2 = measureDecay(mu2);
     const double exactSlope = (e2.decayRate - e1.decayRate) / (mu2 - mu1);
     const double slope = (d2.rate - d1.rate) / (mu2 - mu1);
-    std::printf("viscous part: d(rate)/d(mu) %.0f vs exact %.0f 1/(Pa s^2) (%+.1f%%; Lamb %.0f); "
-                "numerical damping %.1f 1/s at mu = %g (%.0f%% of the exact rate)\n",
-                slope, exactSlope, 100 * (slope / exactSlope - 1), 5 / (test::kWaterRho * kR * kR),
-                d2.rate - e2.decayRate, mu2, 100 * (d2.rate / e2.decayRate - 1));
+    std::printf(
+        "viscous part: d(rate)/d(mu) %.0f vs exact %.0f 1/(Pa s^2) (%+.1f%%; Lamb %.0f); "
+        "numerical damping %.1f 1/s at mu = %g (%.0f%% of the exact rate)\n",
+        slope, exactSlope, 100 * (slope / exactSlope - 1), 5 / (test::kWaterRho * kR * kR),
+        d2.rate - e2.decayRate, mu2, 100 * (d2.rate / e2.decayRate - 1));
     EXPECT_NEAR(slope / exactSlope, 1.0, 0.10);
     EXPECT_NEAR(d2.rate / e2.decayRate, 1.0, 0.20);
     EXPECT_NEAR(d1.thirdExtreme / e1.period(), 1.0, 0.05);

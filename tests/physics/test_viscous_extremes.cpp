@@ -49,12 +49,13 @@ colliders:
         worstVolume = std::max(worstVolume, std::abs(s.volume / firstVolume - 1));
         maxIterations = std::max(maxIterations, s.viscosityIterations);
     });
-    std::printf("mu = 1000 Pa s column, 2 s, %lld substeps: max KE %.3g J (potential %.3g J), "
-                "max speed %.3f m/s (free fall %.3f), level-set volume %.3g m^3 at the first "
-                "substep (body %.3g), within %.1f%% of it after, at most %d viscosity "
-                "iterations\n",
-                static_cast<long long>(sim.step()), maxKE, potential, maxSpeed, freeFall,
-                firstVolume, volume0, 100 * worstVolume, maxIterations);
+    std::printf(
+        "mu = 1000 Pa s column, 2 s, %lld substeps: max KE %.3g J (potential %.3g J), "
+        "max speed %.3f m/s (free fall %.3f), level-set volume %.3g m^3 at the first "
+        "substep (body %.3g), within %.1f%% of it after, at most %d viscosity "
+        "iterations\n",
+        static_cast<long long>(sim.step()), maxKE, potential, maxSpeed, freeFall, firstVolume,
+        volume0, 100 * worstVolume, maxIterations);
     EXPECT_LT(maxKE, potential);
     EXPECT_LT(maxSpeed, freeFall);
     EXPECT_LT(worstVolume, 0.10);
@@ -64,7 +65,8 @@ namespace {
 // Distance (m) the drop's particle centroid travels down the slope in `duration`.
 double slideDistance(double multiplier, double duration) {
     const double angle = 30 * M_PI / 180, g = 9.81;
-    const std::string yaml = fmt::format(R"(
+    const std::string yaml =
+        fmt::format(R"(
 domain: {{min: [0, 0, 0], max: [0.016, 0.006, 0.006], dx: 0.00025}}
 time: {{fps: 1000}}
 gravity: [{gx}, {gy}, 0]
@@ -77,15 +79,16 @@ colliders:
   - half_space: {{point: [0, 0.0005, 0], normal: [0, 1, 0],
                   roughness: {{viscosity_multiplier: {m}, band_voxels: 1}}}}
 )",
-        fmt::arg("gx", g * std::sin(angle)), fmt::arg("gy", -g * std::cos(angle)),
-        fmt::arg("m", multiplier));
+                    fmt::arg("gx", g * std::sin(angle)), fmt::arg("gy", -g * std::cos(angle)),
+                    fmt::arg("m", multiplier));
     Simulation sim(test::sceneFrom(yaml));
     const double x0 = test::particleCentroid(sim.particles())[0];
     test::runUntil(sim, duration);
     const double d = test::particleCentroid(sim.particles())[0] - x0;
-    std::printf("drop on a 30 deg plate, roughness multiplier %g: slid %.3f mm in %.0f ms "
-                "(%lld substeps)\n",
-                multiplier, 1e3 * d, 1e3 * duration, static_cast<long long>(sim.step()));
+    std::printf(
+        "drop on a 30 deg plate, roughness multiplier %g: slid %.3f mm in %.0f ms "
+        "(%lld substeps)\n",
+        multiplier, 1e3 * d, 1e3 * duration, static_cast<long long>(sim.step()));
     return d;
 }
 }  // namespace

@@ -47,7 +47,10 @@ TEST(WallGhost, UniformStreamBesideTheFloorSlipsOrVanishesOnTheWall) {
 
 // Mean and near-wall particle velocity (m/s) of a slab [ylo, yhi] sliding at 0.1 m/s in
 // x, after 20 substeps.
-struct Slide { double mean = 0, nearWall = 0; size_t near = 0; };
+struct Slide {
+    double mean = 0, nearWall = 0;
+    size_t near = 0;
+};
 
 Slide slide(double ylo, double yhi) {
     const double dx = 0.00025, height = 0.004;
@@ -58,7 +61,8 @@ gravity: [0, 0, 0]
 fluid:
   bodies:
     - box: {{min: [0.002, {1}, 0.001], max: [0.008, {2}, 0.002], velocity: [0.1, 0, 0]}}
-)", dx, ylo, yhi, height)));
+)",
+                                               dx, ylo, yhi, height)));
     test::runSubsteps(sim, 20);  // 50 ms: the slab's front stays 10 mm from the end wall
     Slide r;
     const Particles& p = sim.particles();
@@ -69,9 +73,10 @@ fluid:
     }
     r.mean /= double(p.size());
     r.nearWall /= double(std::max<size_t>(r.near, 1));
-    std::printf("slab y %.1f..%.1f mm after %.1f ms: mean u %.6f m/s, the %zu particles within "
-                "half a voxel of a wall %.6f m/s (U = 0.1)\n",
-                1e3 * ylo, 1e3 * yhi, 1e3 * sim.time(), r.mean, r.near, r.nearWall);
+    std::printf(
+        "slab y %.1f..%.1f mm after %.1f ms: mean u %.6f m/s, the %zu particles within "
+        "half a voxel of a wall %.6f m/s (U = 0.1)\n",
+        1e3 * ylo, 1e3 * yhi, 1e3 * sim.time(), r.mean, r.near, r.nearWall);
     return r;
 }
 

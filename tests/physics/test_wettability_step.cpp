@@ -30,7 +30,8 @@ constexpr double kR0 = 1e-3;  // m
 
 std::string stepScene(bool withStep, double cellsPerRadius) {
     const double dx = kR0 / cellsPerRadius;
-    return fmt::format(R"(
+    return fmt::format(
+        R"(
 domain: {{min: [-0.0026, {0}, 0], max: [0.0026, 0.0019, 0.0026], dx: {1}, walls: free_slip}}
 time: {{end: 1.0, fps: 1000}}
 gravity: [0, 0, 0]
@@ -41,10 +42,10 @@ fluid:
 colliders:
   - box: {{min: [-0.003, -0.001, -0.003], max: [0.003, 0.0, 0.003], contact_angle: 90{3}}}
 )",
-                       -3 * dx, dx, kR0,
-                       withStep ? ",\n          contact_angle_regions: [{box: {min: [-0.004, -0.002, -0.004], "
-                                  "max: [0, 0.001, 0.004], contact_angle: 30}}]"
-                                : "");
+        -3 * dx, dx, kR0,
+        withStep ? ",\n          contact_angle_regions: [{box: {min: [-0.004, -0.002, -0.004], "
+                   "max: [0, 0.001, 0.004], contact_angle: 30}}]"
+                 : "");
 }
 
 // The particles' centre of mass along x (equal-mass particles).
@@ -57,7 +58,8 @@ double centreOfMassX(const Simulation& sim) {
 double displacementAfter(bool withStep, double end) {
     Simulation sim(test::sceneFrom(stepScene(withStep, 6)));
     const double x0 = centreOfMassX(sim);
-    test::runUntil(sim, end, [](const SubstepStats& s) { ASSERT_TRUE(std::isfinite(s.kineticEnergy)); });
+    test::runUntil(sim, end,
+                   [](const SubstepStats& s) { ASSERT_TRUE(std::isfinite(s.kineticEnergy)); });
     const double d = centreOfMassX(sim) - x0;
     std::printf("%s: centre of mass moved %.4f mm along x in %.0f ms (R0/dx = 6)\n",
                 withStep ? "30 deg | 90 deg step" : "90 deg everywhere", d * 1e3, end * 1e3);
@@ -68,8 +70,8 @@ TEST(WettabilityStep, DropFlowsOntoTheWettingSide) {
     const double end = 0.01;
     const double moved = displacementAfter(true, end);
     const double control = displacementAfter(false, end);
-    EXPECT_LT(moved, -0.5 * kR0);                // towards the 30° side, at least 0.5 mm
-    EXPECT_LT(std::abs(control), 0.02 * kR0);    // the uniform plate: no drift
+    EXPECT_LT(moved, -0.5 * kR0);              // towards the 30° side, at least 0.5 mm
+    EXPECT_LT(std::abs(control), 0.02 * kR0);  // the uniform plate: no drift
 }
 
 }  // namespace

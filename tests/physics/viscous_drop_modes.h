@@ -26,8 +26,8 @@
 namespace capillary::test {
 
 struct DropMode {
-    double decayRate;      // −Re s (1/s): the amplitude falls as exp(−decayRate t)
-    double angularFreq;    // Im s (rad/s)
+    double decayRate;    // −Re s (1/s): the amplitude falls as exp(−decayRate t)
+    double angularFreq;  // Im s (rad/s)
     double period() const { return 2 * M_PI / angularFreq; }
 };
 
@@ -37,15 +37,15 @@ using cd = std::complex<double>;
 // j_l(z), j_l'(z), j_l''(z) for complex z and l ≥ 1 by upward recurrence (fine for the
 // |z| ~ 1–30 of these modes and l ≤ 6).
 inline void sphericalBessel(int l, cd z, cd& f, cd& df, cd& ddf) {
-    cd jm = std::sin(z) / z;                          // j_0
-    cd j = std::sin(z) / (z * z) - std::cos(z) / z;   // j_1
+    cd jm = std::sin(z) / z;                         // j_0
+    cd j = std::sin(z) / (z * z) - std::cos(z) / z;  // j_1
     for (int n = 1; n < l; ++n) {
         const cd next = double(2 * n + 1) / z * j - jm;
         jm = j;
         j = next;
     }
     f = j;
-    df = jm - double(l + 1) / z * j;                              // j_l' = j_{l−1} − (l+1)/z j_l
+    df = jm - double(l + 1) / z * j;  // j_l' = j_{l−1} − (l+1)/z j_l
     ddf = -2.0 / z * df - (1.0 - double(l * (l + 1)) / (z * z)) * j;  // the Bessel equation
 }
 

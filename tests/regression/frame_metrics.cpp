@@ -42,9 +42,10 @@ int main(int argc, char** argv) {
                 }
         }
         const Vec3d c = n ? sum / double(n) : sum;
-        std::printf("{\"particles\": %ld, \"centroid\": [%.12g, %.12g, %.12g], "
-                    "\"max_speed\": %.12g, \"mean_speed\": %.12g}\n",
-                    long(n), c[0], c[1], c[2], maxSpeed, n ? sumSpeed / double(n) : 0.0);
+        std::printf(
+            "{\"particles\": %ld, \"centroid\": [%.12g, %.12g, %.12g], "
+            "\"max_speed\": %.12g, \"mean_speed\": %.12g}\n",
+            long(n), c[0], c[1], c[2], maxSpeed, n ? sumSpeed / double(n) : 0.0);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "capillary-frame-metrics: %s: %s\n", argv[1], e.what());
         return 1;

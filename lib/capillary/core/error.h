@@ -15,7 +15,8 @@ namespace capillary {
 class Error : public std::runtime_error {
 public:
     Error(std::string where, const std::string& what)
-        : std::runtime_error(where.empty() ? what : where + ": " + what), where_(std::move(where)) {}
+        : std::runtime_error(where.empty() ? what : where + ": " + what),
+          where_(std::move(where)) {}
     const std::string& where() const { return where_; }
 
 private:
@@ -25,7 +26,7 @@ private:
 }  // namespace capillary
 
 // Always-on check for bad input (not compiled out in Release).
-#define CAPILLARY_REQUIRE(cond, where, what)                 \
-    do {                                                      \
+#define CAPILLARY_REQUIRE(cond, where, what)                    \
+    do {                                                        \
         if (!(cond)) throw ::capillary::Error((where), (what)); \
     } while (0)

@@ -20,11 +20,11 @@
 namespace capillary {
 namespace {
 
-using schema::Key;
-using schema::Type;
 using scene_loader::join;
 using scene_loader::Loader;
 using scene_loader::Loc;
+using schema::Key;
+using schema::Type;
 
 // Writes the resolved tree: vec3s and empty lists in flow style, strings double-quoted
 // (so that `dir: "yes"` stays a string for any YAML reader).

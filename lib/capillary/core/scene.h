@@ -101,62 +101,69 @@ struct Shape {
 };
 
 struct FluidBody {
-    Shape shape;                       // Box or Sphere
-    Vec3d velocity{0, 0, 0};           // m/s, initial
-    Vec3d angularVelocity{0, 0, 0};    // rad/s about the body's centre, initial
+    Shape shape;                     // Box or Sphere
+    Vec3d velocity{0, 0, 0};         // m/s, initial
+    Vec3d angularVelocity{0, 0, 0};  // rad/s about the body's centre, initial
 };
 
 // A source of liquid (particles/emitters.h): between `start` and `end` it adds `rate`
 // m³/s of liquid as particles inside its shape, moving at `velocity`.
 struct FluidEmitter {
-    std::string name;                  // "fluid.emitters[i].<shape>" for messages
-    Shape shape;                       // Box or Sphere
-    Vec3d velocity{0, 0, 0};           // m/s of the emitted particles
-    double start = 0;                  // s
-    double end = 1e9;                  // s (the default: effectively never)
-    double rate = 0;                   // m³/s, > 0
+    std::string name;         // "fluid.emitters[i].<shape>" for messages
+    Shape shape;              // Box or Sphere
+    Vec3d velocity{0, 0, 0};  // m/s of the emitted particles
+    double start = 0;         // s
+    double end = 1e9;         // s (the default: effectively never)
+    double rate = 0;          // m³/s, > 0
 };
 
 // A rigid pose of a mesh collider at a time: rotation about the collider's pivot, then
 // translation. Between keyframes the translation is linear in time and the rotation a
 // slerp; before the first and after the last the nearest keyframe holds.
 struct RigidKeyframe {
-    double time = 0;                   // s
-    Vec3d translation{0, 0, 0};        // m
-    Vec3d rotationAxis{0, 0, 1};       // normalised on load
+    double time = 0;              // s
+    Vec3d translation{0, 0, 0};   // m
+    Vec3d rotationAxis{0, 0, 1};  // normalised on load
     double rotationDegrees = 0;
 };
 
 // Where a mesh collider's surface comes from and how it moves. World position of a file
 // vertex p at rest: scale·p + offset.
 struct MeshSource {
-    std::string file;                  // a mesh, or with a sequence a pattern holding one
-                                       // printf integer field (head.%04d.obj)
+    std::string file;  // a mesh, or with a sequence a pattern holding one
+                       // printf integer field (head.%04d.obj)
     double scale = 1;
-    Vec3d offset{0, 0, 0};             // m
+    Vec3d offset{0, 0, 0};  // m
     // A numbered sequence: frame k (first ≤ k ≤ last) is shown at time (k − first)/fps;
     // vertices move linearly between frames, and hold the last frame after it.
     bool isSequence = false;
-    struct Sequence { int first = 0; int last = 0; double fps = 24; } sequence;
+    struct Sequence {
+        int first = 0;
+        int last = 0;
+        double fps = 24;
+    } sequence;
     // Rigid motion of a single mesh (empty: static).
     std::vector<RigidKeyframe> keyframes;
-    Vec3d pivot{0, 0, 0};              // m, world: the rotation centre
+    Vec3d pivot{0, 0, 0};  // m, world: the rotation centre
 };
 
 struct Collider {
-    std::string name;                  // "colliders[i].<shape>" for messages
-    Shape shape;                       // analytic colliders; mesh colliders use `mesh`
+    std::string name;  // "colliders[i].<shape>" for messages
+    Shape shape;       // analytic colliders; mesh colliders use `mesh`
     bool isMesh = false;
     MeshSource mesh;
     // μ × viscosityMultiplier within bandVoxels·dx of the surface (and inside it).
-    struct Roughness { double viscosityMultiplier = 1; double bandVoxels = 1; } roughness;
+    struct Roughness {
+        double viscosityMultiplier = 1;
+        double bandVoxels = 1;
+    } roughness;
     // Static contact angle through the liquid, 0–180°; absent: φf is not extrapolated into
     // this collider (the talk's hydrophobic 180° look). With regions or a vertex file it is
     // the value of the surface neither covers (geometry/wetting.h).
     std::optional<double> contactAngleDegrees;
     struct ContactAngleRegion {
-        std::string name;              // "colliders[i].<shape>.contact_angle_regions[j].<shape>"
-        Shape shape;                   // Box or Sphere; meshes: in rest coordinates
+        std::string name;  // "colliders[i].<shape>.contact_angle_regions[j].<shape>"
+        Shape shape;       // Box or Sphere; meshes: in rest coordinates
         double degrees = 90;
     };
     std::vector<ContactAngleRegion> contactAngleRegions;  // the first holding a point wins
@@ -169,27 +176,34 @@ enum class Transfer { Apic, Flip };
 enum class WallSlip { NoSlip, Free };
 
 struct Scene {
-    std::string sourceFile;            // the YAML file it came from ("<built-in>" for the default)
-    std::string resolvedYaml;          // the full scene with every default filled in
+    std::string sourceFile;    // the YAML file it came from ("<built-in>" for the default)
+    std::string resolvedYaml;  // the full scene with every default filled in
 
-    struct Domain { Vec3d min{}, max{}; double dx = 0; WallSlip walls = WallSlip::NoSlip; } domain;
-    struct Time { double end = 1.0; double fps = 24; } time;
+    struct Domain {
+        Vec3d min{}, max{};
+        double dx = 0;
+        WallSlip walls = WallSlip::NoSlip;
+    } domain;
+    struct Time {
+        double end = 1.0;
+        double fps = 24;
+    } time;
     Vec3d gravity{0, -9.81, 0};
     struct Fluid {
         double density = 1000;
-        double surfaceTension = 0;          // N/m; 0 = off
-        double viscosity = 0;               // Pa·s; 0 = off
+        double surfaceTension = 0;  // N/m; 0 = off
+        double viscosity = 0;       // Pa·s; 0 = off
         struct Curvature {
-            int smoothingIterations = 0;    // mean-filter passes over φf before κ
-            double limit = 2.0;             // |κ| ≤ limit / dx
-            int fitRadius = 2;              // voxels, paraboloid fit of the surface; 0 = differences
+            int smoothingIterations = 0;  // mean-filter passes over φf before κ
+            double limit = 2.0;           // |κ| ≤ limit / dx
+            int fitRadius = 2;            // voxels, paraboloid fit of the surface; 0 = differences
         } curvature;
         // DESIGN stage 4 (levelset/contact_angle.h), for colliders with a contact angle.
         struct ContactExtrapolation {
-            double depthVoxels = 4;         // Algorithm 1 where φs ≤ 0 and φf < depth·dx
-            int smoothingIterations = 0;    // Gaussian passes near the solid surface
-            double smoothingBandVoxels = 2; // ... within this distance of it
-            double ghostOffsetVoxels = 0.5; // δ of the ghosts' shear (levelset/fluid_sdf.h)
+            double depthVoxels = 4;          // Algorithm 1 where φs ≤ 0 and φf < depth·dx
+            int smoothingIterations = 0;     // Gaussian passes near the solid surface
+            double smoothingBandVoxels = 2;  // ... within this distance of it
+            double ghostOffsetVoxels = 0.5;  // δ of the ghosts' shear (levelset/fluid_sdf.h)
         } contactExtrapolation;
         std::vector<FluidBody> bodies;
         std::vector<FluidEmitter> emitters;
@@ -199,7 +213,7 @@ struct Scene {
         Transfer transfer = Transfer::Apic;
         double flipRatio = 0.95;
         double cfl = 1.0;
-        double capillaryCfl = 1.0;          // c in dt ≤ c √(ρ dx³ / (2πσ))
+        double capillaryCfl = 1.0;  // c in dt ≤ c √(ρ dx³ / (2πσ))
         int maxSubsteps = 1000;
         int particlesPerCell = 8;
         int minParticlesPerCell = 0;
@@ -208,7 +222,7 @@ struct Scene {
         double particleSearchRadius = 2.0;  // voxels (R / dx)
         double pressureRtol = 1e-8;
         double viscosityRtol = 1e-6;
-        double densityCorrection = 0.1;     // per substep, see particles/particle_density.h
+        double densityCorrection = 0.1;  // per substep, see particles/particle_density.h
     } solver;
     struct Output {
         std::string dir = "out";

@@ -12,14 +12,10 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::string str(const Vec3d& v) {
-    return fmt::format("[{}, {}, {}]", v[0], v[1], v[2]);
-}
+std::string str(const Vec3d& v) { return fmt::format("[{}, {}, {}]", v[0], v[1], v[2]); }
 
 // The key to blame for a conflict between two keys: the one the user gave.
-const Loc& blame(const Loc& a, const Loc& b) {
-    return a.isDefault && !b.isDefault ? b : a;
-}
+const Loc& blame(const Loc& a, const Loc& b) { return a.isDefault && !b.isDefault ? b : a; }
 
 // Volume of the part of `s` (a box or a sphere) inside [lo, hi], boxes exactly, spheres
 // bounded by their clipped bounding box; 0 when it lies entirely outside.
@@ -47,20 +43,23 @@ void Loader::checkMeshSource(Collider& c) const {
     MeshSource& m = c.mesh;
     if (m.isSequence && !m.keyframes.empty())
         fail(loc(c.name + ".keyframes"),
-             "expected either a sequence or keyframes, found both (a sequence carries its own motion)");
+             "expected either a sequence or keyframes, found both (a sequence carries its own "
+             "motion)");
     if (m.isSequence && m.sequence.last < m.sequence.first)
-        fail(loc(c.name + ".sequence.last"),
-             fmt::format("expected last >= first, found {} < {}", m.sequence.last, m.sequence.first));
+        fail(loc(c.name + ".sequence.last"), fmt::format("expected last >= first, found {} < {}",
+                                                         m.sequence.last, m.sequence.first));
     for (size_t i = 0; i < m.keyframes.size(); ++i) {
         const std::string path = fmt::format("{}.keyframes[{}]", c.name, i);
         Vec3d& a = m.keyframes[i].rotationAxis;
         const double length = std::hypot(a[0], a[1], a[2]);
         if (!(length > 0) || !std::isfinite(length))
-            fail(loc(path + ".rotation_axis"), fmt::format("expected a non-zero axis, found {}", str(a)));
+            fail(loc(path + ".rotation_axis"),
+                 fmt::format("expected a non-zero axis, found {}", str(a)));
         for (double& x : a) x /= length;
         if (i > 0 && !(m.keyframes[i].time > m.keyframes[i - 1].time))
-            fail(loc(path + ".time"), fmt::format("expected keyframe times to increase, found {} after {}",
-                                                  m.keyframes[i].time, m.keyframes[i - 1].time));
+            fail(loc(path + ".time"),
+                 fmt::format("expected keyframe times to increase, found {} after {}",
+                             m.keyframes[i].time, m.keyframes[i - 1].time));
     }
 }
 
@@ -97,10 +96,12 @@ void Loader::check(Scene& s) const {
     for (Collider& c : s.colliders) {
         for (const Collider::ContactAngleRegion& r : c.contactAngleRegions)
             if (r.shape.kind == ShapeKind::Box) checkBox(r.name, r.shape.min, r.shape.max, "");
-        if ((!c.contactAngleRegions.empty() || !c.contactAngleVertices.empty()) && !c.contactAngleDegrees)
+        if ((!c.contactAngleRegions.empty() || !c.contactAngleVertices.empty()) &&
+            !c.contactAngleDegrees)
             fail(loc(c.name + (c.contactAngleRegions.empty() ? ".contact_angle_vertices"
-                                                              : ".contact_angle_regions")),
-                 "expected the collider's contact_angle too: it holds wherever no region or vertex value "
+                                                             : ".contact_angle_regions")),
+                 "expected the collider's contact_angle too: it holds wherever no region or vertex "
+                 "value "
                  "does (add e.g. contact_angle: 90)");
         if (c.isMesh) {
             checkMeshSource(c);
@@ -137,7 +138,8 @@ void Loader::check(Scene& s) const {
     for (const FluidBody& b : s.fluid.bodies)
         fluidCells += volumeInside(b.shape, s.domain.min, s.domain.max) / (dx * dx * dx);
     for (const FluidEmitter& m : s.fluid.emitters)  // what they add by time.end
-        fluidCells += m.rate * std::max(0.0, std::min(m.end, s.time.end) - m.start) / (dx * dx * dx);
+        fluidCells +=
+            m.rate * std::max(0.0, std::min(m.end, s.time.end) - m.start) / (dx * dx * dx);
     const double bytes = fluidCells * (v.particlesPerCell * 72.0 + 400.0);
     const double physical = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
     if (physical > 0 && bytes > 0.8 * physical)

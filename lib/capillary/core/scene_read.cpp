@@ -18,13 +18,9 @@ double number(const YAML::Node& n) {
     return v;
 }
 
-int integer(const YAML::Node& n) {
-    return int(std::stoll(n.Scalar()));
-}
+int integer(const YAML::Node& n) { return int(std::stoll(n.Scalar())); }
 
-Vec3d vec3(const YAML::Node& n) {
-    return {number(n[0]), number(n[1]), number(n[2])};
-}
+Vec3d vec3(const YAML::Node& n) { return {number(n[0]), number(n[1]), number(n[2])}; }
 
 Shape shape(const std::string& kind, const YAML::Node& n) {
     Shape s;
@@ -77,14 +73,16 @@ Scene Loader::read(const YAML::Node& r) const {
     s.domain.min = vec3(r["domain"]["min"]);
     s.domain.max = vec3(r["domain"]["max"]);
     s.domain.dx = number(r["domain"]["dx"]);
-    s.domain.walls = r["domain"]["walls"].Scalar() == "free_slip" ? WallSlip::Free : WallSlip::NoSlip;
+    s.domain.walls =
+        r["domain"]["walls"].Scalar() == "free_slip" ? WallSlip::Free : WallSlip::NoSlip;
     s.time.end = number(r["time"]["end"]);
     s.time.fps = number(r["time"]["fps"]);
     s.gravity = vec3(r["gravity"]);
     s.fluid.density = number(r["fluid"]["density"]);
     s.fluid.surfaceTension = number(r["fluid"]["surface_tension"]);
     s.fluid.viscosity = number(r["fluid"]["viscosity"]);
-    s.fluid.curvature.smoothingIterations = integer(r["fluid"]["curvature"]["smoothing_iterations"]);
+    s.fluid.curvature.smoothingIterations =
+        integer(r["fluid"]["curvature"]["smoothing_iterations"]);
     s.fluid.curvature.limit = number(r["fluid"]["curvature"]["limit"]);
     s.fluid.curvature.fitRadius = integer(r["fluid"]["curvature"]["fit_radius"]);
     const YAML::Node ce = r["fluid"]["contact_extrapolation"];
@@ -124,14 +122,15 @@ Scene Loader::read(const YAML::Node& r) const {
         for (const YAML::Node& g : kv.second["contact_angle_regions"]) {
             const auto rg = *g.begin();
             Collider::ContactAngleRegion region;
-            region.name = fmt::format("{}.contact_angle_regions[{}].{}", c.name, c.contactAngleRegions.size(),
-                                      rg.first.Scalar());
+            region.name = fmt::format("{}.contact_angle_regions[{}].{}", c.name,
+                                      c.contactAngleRegions.size(), rg.first.Scalar());
             region.shape = shape(rg.first.Scalar(), rg.second);
             region.degrees = number(rg.second["contact_angle"]);
             c.contactAngleRegions.push_back(region);
         }
         if (kv.second["contact_angle_vertices"].IsDefined())
-            c.contactAngleVertices = relativeToScene(kv.second["contact_angle_vertices"].Scalar(), source_);
+            c.contactAngleVertices =
+                relativeToScene(kv.second["contact_angle_vertices"].Scalar(), source_);
         s.colliders.push_back(c);
     }
     const YAML::Node v = r["solver"];

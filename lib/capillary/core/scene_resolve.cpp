@@ -144,7 +144,8 @@ YAML::Node Loader::resolveList(const Key& key, const YAML::Node& in, const Loc& 
         int i = 0;
         for (const YAML::Node& e : in) {
             const Loc c = child(at, fmt::format("[{}]", i++), e, e);
-            if (!e.IsMap()) fail(c, "expected " + element->help + " (a map), found " + schema::describe(e));
+            if (!e.IsMap())
+                fail(c, "expected " + element->help + " (a map), found " + schema::describe(e));
             locs_[c.path] = c;
             out.push_back(resolveMap(e, c, element->path));
         }

@@ -64,14 +64,16 @@ std::vector<Key> declare() {
               "scale*file+offset before any motion, so they move with the skin)"),
             k(shape + ".contact_angle_regions[].box", T::Map, "", opt, "", kAny,
               "the surface inside an axis-aligned box"),
-            k(shape + ".contact_angle_regions[].box.min", T::Vec3, "m", req, "", kAny, "lower corner"),
+            k(shape + ".contact_angle_regions[].box.min", T::Vec3, "m", req, "", kAny,
+              "lower corner"),
             k(shape + ".contact_angle_regions[].box.max", T::Vec3, "m", req, "", kAny,
               "upper corner; > min on each axis"),
             k(shape + ".contact_angle_regions[].box.contact_angle", T::Number, "deg", req, "",
               Range{0, 180}, "contact angle of the surface inside the box"),
             k(shape + ".contact_angle_regions[].sphere", T::Map, "", opt, "", kAny,
               "the surface inside a ball"),
-            k(shape + ".contact_angle_regions[].sphere.center", T::Vec3, "m", req, "", kAny, "centre"),
+            k(shape + ".contact_angle_regions[].sphere.center", T::Vec3, "m", req, "", kAny,
+              "centre"),
             k(shape + ".contact_angle_regions[].sphere.radius", T::Number, "m", req, "", kPositive,
               "radius"),
             k(shape + ".contact_angle_regions[].sphere.contact_angle", T::Number, "deg", req, "",
@@ -111,12 +113,13 @@ std::vector<Key> declare() {
         k("fluid.contact_extrapolation.depth", T::Number, "cells", opt, "4", kPositive,
           "extrapolate into solid voxels whose fluid distance is below depth*dx (the talk: 4)"),
         k("fluid.contact_extrapolation.smoothing_iterations", T::Integer, "", opt, "0",
-          kNonNegative, "Gaussian passes over the extrapolated SDF inside the solid near its "
+          kNonNegative,
+          "Gaussian passes over the extrapolated SDF inside the solid near its "
           "surface (the talk: 1; measured to bias sessile drops hydrophobic, so 0)"),
-        k("fluid.contact_extrapolation.smoothing_band", T::Number, "cells", opt, "2",
-          kNonNegative, "the smoothing acts within this many voxels of the solid surface"),
-        k("fluid.contact_extrapolation.ghost_offset", T::Number, "cells", opt, "0.5",
-          kNonNegative, "distance between the particle surface and the particles the ghost "
+        k("fluid.contact_extrapolation.smoothing_band", T::Number, "cells", opt, "2", kNonNegative,
+          "the smoothing acts within this many voxels of the solid surface"),
+        k("fluid.contact_extrapolation.ghost_offset", T::Number, "cells", opt, "0.5", kNonNegative,
+          "distance between the particle surface and the particles the ghost "
           "images beyond a wetting wall continue; their shear is corrected for the surface's "
           "curvature across the wall by it (0 = sheared at the contact angle itself; 0.5 measured "
           "for particle_radius 1, docs/method-notes.md)"),
@@ -140,8 +143,7 @@ std::vector<Key> declare() {
         return std::vector<Key>{
             k(shape + ".velocity", T::Vec3, "m/s", opt, "[0, 0, 0]", kAny,
               "velocity of the emitted liquid"),
-            k(shape + ".start", T::Number, "s", opt, "0", kNonNegative,
-              "time the emission starts"),
+            k(shape + ".start", T::Number, "s", opt, "0", kNonNegative, "time the emission starts"),
             k(shape + ".end", T::Number, "s", opt, "1e9", kNonNegative,
               "time the emission stops (>= start; the default 1e9 is effectively never)"),
             k(shape + ".rate", T::Number, "m^3/s", req, "", kPositive,
@@ -152,8 +154,7 @@ std::vector<Key> declare() {
         k("fluid.emitters", T::List, "", opt, "", kAny,
           "sources of liquid between their start and end times (particles/emitters.h); "
           "each element has one shape key: box | sphere"),
-        k("fluid.emitters[].box", T::Map, "", opt, "", kAny,
-          "emits inside an axis-aligned box"),
+        k("fluid.emitters[].box", T::Map, "", opt, "", kAny, "emits inside an axis-aligned box"),
         k("fluid.emitters[].box.min", T::Vec3, "m", req, "", kAny, "lower corner"),
         k("fluid.emitters[].box.max", T::Vec3, "m", req, "", kAny,
           "upper corner; > min on each axis"),
@@ -200,8 +201,7 @@ std::vector<Key> declare() {
         k("colliders[].mesh.scale", T::Number, "", opt, "1", kPositive,
           "world position = scale * file position + offset (head.off is 17.4 units tall: "
           "0.0138 makes it 24 cm)"),
-        k("colliders[].mesh.offset", T::Vec3, "m", opt, "[0, 0, 0]", kAny,
-          "added after scaling"),
+        k("colliders[].mesh.offset", T::Vec3, "m", opt, "[0, 0, 0]", kAny, "added after scaling"),
         k("colliders[].mesh.sequence", T::Map, "", opt, "", kAny,
           "a numbered sequence of meshes with one topology; vertices move linearly between "
           "frames"),
@@ -245,7 +245,8 @@ std::vector<Key> declare() {
           "c in the capillary time-step limit dt <= c sqrt(rho dx^3 / (2 pi sigma)); "
           "stable to 4 with the fitted curvature (docs/surface-tension.md)"),
         k("solver.max_substeps", T::Integer, "1/frame", opt, "1000", kAtLeastOne,
-          "most substeps per frame: dt never drops below frame/max_substeps (stats mark such steps dt_limit=max_substeps)"),
+          "most substeps per frame: dt never drops below frame/max_substeps (stats mark such steps "
+          "dt_limit=max_substeps)"),
         k("solver.particles_per_cell", T::Integer, "", opt, "8", kAtLeastOne,
           "seeding density; within [min, max]_particles_per_cell"),
         k("solver.min_particles_per_cell", T::Integer, "", opt, "0", kNonNegative,
@@ -302,9 +303,7 @@ std::string Range::str() const {
                        hiOpen || std::isinf(hi) ? ')' : ']');
 }
 
-std::string Key::name() const {
-    return path.substr(path.find_last_of(".") + 1);
-}
+std::string Key::name() const { return path.substr(path.find_last_of(".") + 1); }
 
 const std::vector<Key>& keys() {
     static const std::vector<Key> all = declare();
@@ -460,10 +459,14 @@ std::vector<std::string> allowedOf(const schema::Key& k) {
 std::string markdownCell(const std::string& s) {
     std::string out;
     for (const char c : s) {
-        if (c == '|') out += "\\|";
-        else if (c == '*') out += "\\*";
-        else if (c == '<') out += "&lt;";
-        else out += c;
+        if (c == '|')
+            out += "\\|";
+        else if (c == '*')
+            out += "\\*";
+        else if (c == '<')
+            out += "&lt;";
+        else
+            out += c;
     }
     return out;
 }
@@ -484,10 +487,10 @@ std::string sceneSchemaHelp() {
     for (const schema::Key& k : schema::keys()) {
         const std::string def = defaultOf(k);
         const std::vector<std::string> allowed = allowedOf(k);
-        out += fmt::format("{:<39} {:<8} {:<8} {:<14} {:<22} {}\n", k.path, shortTypeName(k.type),
-                           k.unit.empty() ? "-" : k.unit, def.empty() ? "-" : def,
-                           allowed.empty() ? "-" : fmt::format("{}", fmt::join(allowed, "|")),
-                           k.help);
+        out +=
+            fmt::format("{:<39} {:<8} {:<8} {:<14} {:<22} {}\n", k.path, shortTypeName(k.type),
+                        k.unit.empty() ? "-" : k.unit, def.empty() ? "-" : def,
+                        allowed.empty() ? "-" : fmt::format("{}", fmt::join(allowed, "|")), k.help);
     }
     return out;
 }
@@ -514,8 +517,9 @@ std::string sceneSchemaMarkdown() {
         std::string about = top->help;
         if (!about.empty()) about[0] = char(std::toupper((unsigned char)about[0]));
         out += fmt::format("\n## `{}`\n\n{}.\n\n", top->path, about);
-        out += "| key | type | unit | default | range / choices | meaning |\n"
-               "|---|---|---|---|---|---|\n";
+        out +=
+            "| key | type | unit | default | range / choices | meaning |\n"
+            "|---|---|---|---|---|---|\n";
         for (const schema::Key& k : schema::keys()) {
             const bool inside = k.path == top->path || k.path.rfind(top->path + ".", 0) == 0 ||
                                 k.path.rfind(top->path + "[]", 0) == 0;

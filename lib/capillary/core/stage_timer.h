@@ -11,13 +11,24 @@
 namespace capillary {
 
 // The stages of DESIGN.md in substep order.
-enum class Stage { ColliderUpdate, AdvectParticles, FluidSdf, ContactAngle, Curvature,
-                   ParticlesToGrid, Viscosity, Pressure, ExtrapolateVelocity, GridToParticles,
-                   Count };
+enum class Stage {
+    ColliderUpdate,
+    AdvectParticles,
+    FluidSdf,
+    ContactAngle,
+    Curvature,
+    ParticlesToGrid,
+    Viscosity,
+    Pressure,
+    ExtrapolateVelocity,
+    GridToParticles,
+    Count
+};
 
 inline const char* stageName(Stage s) {
-    static const char* names[] = {"collider_update", "advect_particles", "fluid_sdf",
-                                  "contact_angle", "curvature", "particles_to_grid", "viscosity", "pressure", "extrapolate_velocity",
+    static const char* names[] = {"collider_update",  "advect_particles", "fluid_sdf",
+                                  "contact_angle",    "curvature",        "particles_to_grid",
+                                  "viscosity",        "pressure",         "extrapolate_velocity",
                                   "grid_to_particles"};
     return names[int(s)];
 }

@@ -16,16 +16,18 @@ inline openvdb::Vec3d toVec(const Vec3d& v) { return openvdb::Vec3d(v[0], v[1], 
 
 inline double signedDistance(const Shape& s, const openvdb::Vec3d& x) {
     switch (s.kind) {
-    case ShapeKind::Sphere: return (x - toVec(s.center)).length() - s.radius;
-    case ShapeKind::HalfSpace: return (x - toVec(s.point)).dot(toVec(s.normal));
-    case ShapeKind::Box: {
-        const openvdb::Vec3d c = 0.5 * (toVec(s.min) + toVec(s.max));
-        const openvdb::Vec3d h = 0.5 * (toVec(s.max) - toVec(s.min));
-        openvdb::Vec3d q;
-        for (int a = 0; a < 3; ++a) q[a] = std::abs(x[a] - c[a]) - h[a];
-        openvdb::Vec3d qp(std::max(q[0], 0.0), std::max(q[1], 0.0), std::max(q[2], 0.0));
-        return qp.length() + std::min(std::max(q[0], std::max(q[1], q[2])), 0.0);
-    }
+        case ShapeKind::Sphere:
+            return (x - toVec(s.center)).length() - s.radius;
+        case ShapeKind::HalfSpace:
+            return (x - toVec(s.point)).dot(toVec(s.normal));
+        case ShapeKind::Box: {
+            const openvdb::Vec3d c = 0.5 * (toVec(s.min) + toVec(s.max));
+            const openvdb::Vec3d h = 0.5 * (toVec(s.max) - toVec(s.min));
+            openvdb::Vec3d q;
+            for (int a = 0; a < 3; ++a) q[a] = std::abs(x[a] - c[a]) - h[a];
+            openvdb::Vec3d qp(std::max(q[0], 0.0), std::max(q[1], 0.0), std::max(q[2], 0.0));
+            return qp.length() + std::min(std::max(q[0], std::max(q[1], q[2])), 0.0);
+        }
     }
     return 0;
 }

@@ -23,12 +23,16 @@ using Quat = openvdb::math::Quat<double>;
 constexpr double kFullTurnMargin = 1e-3;  // rad of quaternion angle
 
 V3 toVdb(const Vec3d& a) { return V3(a[0], a[1], a[2]); }
-bool finite(const V3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+bool finite(const V3& v) {
+    return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
+}
 
 // An Error's message without its "where: " prefix (to re-prefix it with the collider).
 std::string withoutWhere(const Error& e) {
     const std::string what = e.what(), prefix = e.where() + ": ";
-    return !e.where().empty() && what.compare(0, prefix.size(), prefix) == 0 ? what.substr(prefix.size()) : what;
+    return !e.where().empty() && what.compare(0, prefix.size(), prefix) == 0
+               ? what.substr(prefix.size())
+               : what;
 }
 
 // ---- sequences ----------------------------------------------------------------------
@@ -38,9 +42,11 @@ std::string withoutWhere(const Error& e) {
 // (no integer field, two, a %s, a '*' width or a length modifier) is an error.
 char frameConversion(const std::string& pattern, const std::string& where) {
     const auto fail = [&](const std::string& why) {
-        throw Error(where, fmt::format("the sequence pattern \"{}\" {}; it needs exactly one printf integer "
-                                       "field for the frame number, such as head.%04d.obj",
-                                       pattern, why));
+        throw Error(
+            where,
+            fmt::format("the sequence pattern \"{}\" {}; it needs exactly one printf integer "
+                        "field for the frame number, such as head.%04d.obj",
+                        pattern, why));
     };
     char conversion = 0;
     int fields = 0;
@@ -83,20 +89,22 @@ std::string frameFile(const std::string& pattern, int frame) {
 std::string topologyDifference(const TriangleMesh& first, const TriangleMesh& frame) {
     std::string repair;
     if (frame.removedZeroAreaFaces != first.removedZeroAreaFaces)
-        repair += fmt::format(" (zero-area face removal differs: {} face(s) removed here, {} in the first "
-                              "frame; a face that degenerates in one frame changes the triangle list)",
-                              frame.removedZeroAreaFaces, first.removedZeroAreaFaces);
+        repair += fmt::format(
+            " (zero-area face removal differs: {} face(s) removed here, {} in the first "
+            "frame; a face that degenerates in one frame changes the triangle list)",
+            frame.removedZeroAreaFaces, first.removedZeroAreaFaces);
     if (frame.reversedOrientation != first.reversedOrientation)
-        repair += fmt::format(" (this frame's faces {} reversed as wound inward, the first frame's {})",
-                              frame.reversedOrientation ? "were" : "were not",
-                              first.reversedOrientation ? "were" : "were not");
+        repair +=
+            fmt::format(" (this frame's faces {} reversed as wound inward, the first frame's {})",
+                        frame.reversedOrientation ? "were" : "were not",
+                        first.reversedOrientation ? "were" : "were not");
     if (frame.points.size() != first.points.size()) {
         std::string merged;
         if (frame.mergedDuplicatePoints != first.mergedDuplicatePoints)
             merged = fmt::format(" ({} duplicate points merged here, {} in the first frame)",
                                  frame.mergedDuplicatePoints, first.mergedDuplicatePoints);
-        return fmt::format("{} points, the first frame has {}{}", frame.points.size(), first.points.size(),
-                           merged);
+        return fmt::format("{} points, the first frame has {}{}", frame.points.size(),
+                           first.points.size(), merged);
     }
     if (frame.triangles.size() != first.triangles.size())
         return fmt::format("{} triangles, the first frame has {}{}", frame.triangles.size(),
@@ -104,10 +112,11 @@ std::string topologyDifference(const TriangleMesh& first, const TriangleMesh& fr
     for (size_t f = 0; f < first.triangles.size(); ++f) {
         const auto &a = frame.triangles[f], &b = first.triangles[f];
         if (a != b || frame.sourceFace[f] != first.sourceFace[f])
-            return fmt::format("triangle {} (file face {}) is ({}, {}, {}), the first frame's is ({}, {}, {}) "
-                               "(file face {}){}",
-                               f, frame.sourceFace[f], a[0], a[1], a[2], b[0], b[1], b[2], first.sourceFace[f],
-                               repair);
+            return fmt::format(
+                "triangle {} (file face {}) is ({}, {}, {}), the first frame's is ({}, {}, {}) "
+                "(file face {}){}",
+                f, frame.sourceFace[f], a[0], a[1], a[2], b[0], b[1], b[2], first.sourceFace[f],
+                repair);
     }
     return "";
 }
@@ -148,11 +157,13 @@ V3 rotate(const Quat& q, const V3& v) {
 
 }  // namespace
 
-ColliderMotion::ColliderMotion(const MeshSource& source, std::string name, const LoadMeshOptions& options)
+ColliderMotion::ColliderMotion(const MeshSource& source, std::string name,
+                               const LoadMeshOptions& options)
     : name_(std::move(name)), source_(source) {
-    CAPILLARY_REQUIRE(!(source.isSequence && !source.keyframes.empty()), name_,
-                      fmt::format("{}: a mesh sequence cannot also have rigid keyframes (use one or the other)",
-                                  source.file));
+    CAPILLARY_REQUIRE(
+        !(source.isSequence && !source.keyframes.empty()), name_,
+        fmt::format("{}: a mesh sequence cannot also have rigid keyframes (use one or the other)",
+                    source.file));
     if (source.isSequence) {
         loadSequence(options);
         return;
@@ -169,13 +180,15 @@ void ColliderMotion::loadSequence(const LoadMeshOptions& options) {
     const MeshSource::Sequence& q = source_.sequence;
     const char conversion = frameConversion(source_.file, name_ + ".file");
     CAPILLARY_REQUIRE(q.last >= q.first, name_ + ".sequence.last",
-                      fmt::format("{}: sequence last frame {} is before the first, {}", source_.file, q.last,
-                                  q.first));
-    CAPILLARY_REQUIRE(std::isfinite(q.fps) && q.fps > 0, name_ + ".sequence.fps",
-                      fmt::format("{}: sequence fps must be finite and > 0, got {}", source_.file, q.fps));
-    CAPILLARY_REQUIRE(q.first >= 0 || !std::strchr("uxXo", conversion), name_ + ".sequence.first",
-                      fmt::format("{}: frame {} is negative but the pattern's %{} field is unsigned",
-                                  source_.file, q.first, conversion));
+                      fmt::format("{}: sequence last frame {} is before the first, {}",
+                                  source_.file, q.last, q.first));
+    CAPILLARY_REQUIRE(
+        std::isfinite(q.fps) && q.fps > 0, name_ + ".sequence.fps",
+        fmt::format("{}: sequence fps must be finite and > 0, got {}", source_.file, q.fps));
+    CAPILLARY_REQUIRE(
+        q.first >= 0 || !std::strchr("uxXo", conversion), name_ + ".sequence.first",
+        fmt::format("{}: frame {} is negative but the pattern's %{} field is unsigned",
+                    source_.file, q.first, conversion));
     for (int k = q.first;; ++k) {
         const std::string file = frameFile(source_.file, k);
         TriangleMesh frame;
@@ -186,10 +199,12 @@ void ColliderMotion::loadSequence(const LoadMeshOptions& options) {
         }
         // One frame that intersects itself (or was not checked) marks the sequence, so
         // that the SDF signs every pose by the winding number where needed (mesh_sdf.h).
-        const int check = k == q.first ? frame.selfIntersectionCheck
-                                       : (rest_.selfIntersectionCheck == 1 || frame.selfIntersectionCheck == 1
-                                              ? 1
-                                              : std::min(rest_.selfIntersectionCheck, frame.selfIntersectionCheck));
+        const int check =
+            k == q.first
+                ? frame.selfIntersectionCheck
+                : (rest_.selfIntersectionCheck == 1 || frame.selfIntersectionCheck == 1
+                       ? 1
+                       : std::min(rest_.selfIntersectionCheck, frame.selfIntersectionCheck));
         if (k == q.first) {
             rest_ = frame;
         } else {
@@ -213,28 +228,33 @@ void ColliderMotion::loadKeyframes() {
         const RigidKeyframe& k = keys[i];
         const std::string where = fmt::format("{}.keyframes[{}]", name_, i);  // + the scene key
         const V3 axis = toVdb(k.rotationAxis), translation = toVdb(k.translation);
-        CAPILLARY_REQUIRE(std::isfinite(k.time), where + ".time", fmt::format("must be finite, got {}", k.time));
-        CAPILLARY_REQUIRE(finite(translation), where + ".translation", "has a non-finite component");
+        CAPILLARY_REQUIRE(std::isfinite(k.time), where + ".time",
+                          fmt::format("must be finite, got {}", k.time));
+        CAPILLARY_REQUIRE(finite(translation), where + ".translation",
+                          "has a non-finite component");
         CAPILLARY_REQUIRE(std::isfinite(k.rotationDegrees), where + ".rotation_degrees",
                           fmt::format("must be finite, got {}", k.rotationDegrees));
-        CAPILLARY_REQUIRE(finite(axis) && axis.length() > 0, where + ".rotation_axis",
-                          fmt::format("({}, {}, {}) must be nonzero and finite", axis[0],
-                                      axis[1], axis[2]));
+        CAPILLARY_REQUIRE(
+            finite(axis) && axis.length() > 0, where + ".rotation_axis",
+            fmt::format("({}, {}, {}) must be nonzero and finite", axis[0], axis[1], axis[2]));
         if (i > 0) {
             const RigidKeyframe& p = keys[i - 1];
-            CAPILLARY_REQUIRE(k.time > p.time, where + ".time",
-                              fmt::format("{} s is not after keyframes[{}]'s {} s (keyframe times must "
-                                          "strictly increase)",
-                                          k.time, i - 1, p.time));
+            CAPILLARY_REQUIRE(
+                k.time > p.time, where + ".time",
+                fmt::format("{} s is not after keyframes[{}]'s {} s (keyframe times must "
+                            "strictly increase)",
+                            k.time, i - 1, p.time));
             // About a common axis a step of a full turn or more is not a quaternion slerp.
             const V3 pa = toVdb(p.rotationAxis).unitSafe(), ka = axis.unitSafe();
             const double sameSense = pa.dot(ka);
             if (std::abs(std::abs(sameSense) - 1.0) < 1e-12) {
-                const double step = k.rotationDegrees - (sameSense > 0 ? 1 : -1) * p.rotationDegrees;
-                CAPILLARY_REQUIRE(std::abs(step) < 360.0, where + ".rotation_degrees",
-                                  fmt::format("turns {}° about the axis of keyframes[{}]: a step of a full "
-                                              "turn or more cannot be interpolated; add keyframes between",
-                                              step, i - 1));
+                const double step =
+                    k.rotationDegrees - (sameSense > 0 ? 1 : -1) * p.rotationDegrees;
+                CAPILLARY_REQUIRE(
+                    std::abs(step) < 360.0, where + ".rotation_degrees",
+                    fmt::format("turns {}° about the axis of keyframes[{}]: a step of a full "
+                                "turn or more cannot be interpolated; add keyframes between",
+                                step, i - 1));
             }
         }
         Pose pose;
@@ -247,11 +267,12 @@ void ColliderMotion::loadKeyframes() {
     for (size_t i = 0; i + 1 < poses_.size(); ++i) {
         const Pose &a = poses_[i], &b = poses_[i + 1];
         const double arc = quatArc(a.rotation, b.rotation);
-        CAPILLARY_REQUIRE(arc < M_PI - kFullTurnMargin,
-                          fmt::format("{}.keyframes[{}].rotation_degrees", name_, i + 1),
-                          fmt::format("the rotation from keyframes[{}] turns (nearly) a full turn, {:.4f}°, "
-                                      "which has no direction; add a keyframe between",
-                                      i, 2.0 * arc * 180.0 / M_PI));
+        CAPILLARY_REQUIRE(
+            arc < M_PI - kFullTurnMargin,
+            fmt::format("{}.keyframes[{}].rotation_degrees", name_, i + 1),
+            fmt::format("the rotation from keyframes[{}] turns (nearly) a full turn, {:.4f}°, "
+                        "which has no direction; add a keyframe between",
+                        i, 2.0 * arc * 180.0 / M_PI));
         // The world angular velocity is constant over the interval (|ω| = 2Ω/Δt about
         // R_a·n), and turning about it keeps each point's distance from its axis: the
         // largest rotational speed is |ω| times the largest distance of a rest point
@@ -273,7 +294,8 @@ const TriangleMesh& ColliderMotion::mesh() const { return rest_; }
 bool ColliderMotion::isStatic() const { return poses_.empty() && framePoints_.size() <= 1; }
 
 std::vector<V3> ColliderMotion::pointsAt(double t) const {
-    CAPILLARY_REQUIRE(std::isfinite(t), name_, fmt::format("pointsAt: time must be finite, got {}", t));
+    CAPILLARY_REQUIRE(std::isfinite(t), name_,
+                      fmt::format("pointsAt: time must be finite, got {}", t));
     if (!poses_.empty()) return rigidPointsAt(t);
     if (framePoints_.size() > 1) return sequencePointsAt(t);
     return rest_.points;

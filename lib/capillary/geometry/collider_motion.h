@@ -79,7 +79,7 @@ private:
     TriangleMesh rest_;
     std::vector<std::vector<openvdb::Vec3d>> framePoints_;  // sequences: one per frame
     MeshSource source_;
-    std::vector<Pose> poses_;             // rigid: one per keyframe
+    std::vector<Pose> poses_;  // rigid: one per keyframe
     openvdb::Vec3d pivot_{0.0};
     // Motion intervals (between frames or keyframes): knot times, and the speed bound of
     // each interval (knots_.size() − 1 of them).

@@ -51,9 +51,8 @@ bool MeshSdf::Impl::triangleClean(int64_t f) const {
     bool clean = true;
     for (const auto& h : hits) {
         const auto& u = mesh.triangles[size_t(h - triangles.begin())];
-        const bool sharesCorner = std::any_of(u.begin(), u.end(), [&](uint32_t c) {
-            return c == t[0] || c == t[1] || c == t[2];
-        });
+        const bool sharesCorner = std::any_of(
+            u.begin(), u.end(), [&](uint32_t c) { return c == t[0] || c == t[1] || c == t[2]; });
         if (!sharesCorner) {
             clean = false;
             break;
@@ -77,12 +76,14 @@ bool MeshSdf::Impl::pointClean(uint32_t v) const {
 MeshSdf::Impl::Query MeshSdf::Impl::query(const Vec3d& x, const Hint* hint) const {
     const Point q(x[0], x[1], x[2]);
     Query r;
-    r.hint = hint ? tree.closest_point_and_primitive(q, *hint) : tree.closest_point_and_primitive(q);
+    r.hint =
+        hint ? tree.closest_point_and_primitive(q, *hint) : tree.closest_point_and_primitive(q);
     const int64_t f = int64_t(r.hint.second - triangles.begin());
     const auto& t = mesh.triangles[f];
     r.c.triangle = f;
     r.c.point = toVdb(r.hint.first);
-    r.c.barycentric = barycentric(r.c.point, mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
+    r.c.barycentric =
+        barycentric(r.c.point, mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
     r.c.distance = (x - r.c.point).length();
     // The feature: corners with weight ~0 are not on it.
     const Vec3d& b = r.c.barycentric;

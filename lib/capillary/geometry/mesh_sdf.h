@@ -76,11 +76,11 @@
 namespace capillary {
 
 struct ClosestPoint {
-    int64_t triangle = -1;             // index into TriangleMesh::triangles
-    openvdb::Vec3d barycentric{0.0};   // weights of the triangle's three corners
-    openvdb::Vec3d point{0.0};         // world position, = Σ barycentric_k · corner_k
-    double distance = 0;               // |x − point|
-    bool onBorder = false;             // point lies on a border edge or vertex (open mesh)
+    int64_t triangle = -1;            // index into TriangleMesh::triangles
+    openvdb::Vec3d barycentric{0.0};  // weights of the triangle's three corners
+    openvdb::Vec3d point{0.0};        // world position, = Σ barycentric_k · corner_k
+    double distance = 0;              // |x − point|
+    bool onBorder = false;            // point lies on a border edge or vertex (open mesh)
 };
 
 struct SurfaceFields {
@@ -105,16 +105,18 @@ public:
     MeshSdf& operator=(const MeshSdf&) = delete;
 
     const TriangleMesh& mesh() const;
-    bool isClosed() const;          // no border edges
+    bool isClosed() const;              // no border edges
     bool signsByWindingNumber() const;  // closed and self-intersecting (or unchecked)
     int64_t borderEdges() const;
 
     ClosestPoint closestPoint(const openvdb::Vec3d& x) const;
     double signedDistance(const openvdb::Vec3d& x) const;
 
-    openvdb::FloatGrid::Ptr buildBand(const openvdb::math::Transform& transform, double halfWidthVoxels,
+    openvdb::FloatGrid::Ptr buildBand(const openvdb::math::Transform& transform,
+                                      double halfWidthVoxels,
                                       const openvdb::MaskGrid* where = nullptr,
-                                      BandStats* stats = nullptr, SurfaceFields* fields = nullptr) const;
+                                      BandStats* stats = nullptr,
+                                      SurfaceFields* fields = nullptr) const;
 
 private:
     struct Impl;

@@ -25,16 +25,18 @@ using openvdb::Vec3d;
 void checkSurfaceFields(const TriangleMesh& mesh, const SurfaceFields* fields) {
     if (!fields) return;
     auto checkCount = [&](size_t n, const char* what) {
-        CAPILLARY_REQUIRE(n == mesh.points.size(), mesh.source,
-                          fmt::format("buildBand: {} point {} for {} mesh points", n, what, mesh.points.size()));
+        CAPILLARY_REQUIRE(
+            n == mesh.points.size(), mesh.source,
+            fmt::format("buildBand: {} point {} for {} mesh points", n, what, mesh.points.size()));
     };
     if (const auto* pv = fields->pointVelocity) {
         checkCount(pv->size(), "velocities");
         for (size_t i = 0; i < pv->size(); ++i) {
             const Vec3d& v = (*pv)[i];
-            CAPILLARY_REQUIRE(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]), mesh.source,
-                              fmt::format("buildBand: point {} has a non-finite velocity ({}, {}, {})", i, v[0],
-                                          v[1], v[2]));
+            CAPILLARY_REQUIRE(
+                std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]), mesh.source,
+                fmt::format("buildBand: point {} has a non-finite velocity ({}, {}, {})", i, v[0],
+                            v[1], v[2]));
         }
     }
     if (const auto* pa = fields->pointContactAngle) {
@@ -48,7 +50,8 @@ void checkSurfaceFields(const TriangleMesh& mesh, const SurfaceFields* fields) {
 // A per-point value at a closest point: the corners' values weighted by its barycentrics
 // (linear over the triangle, as the points move).
 template <typename T>
-T atSurfacePoint(const TriangleMesh& mesh, const std::vector<T>& pointValue, const ClosestPoint& c) {
+T atSurfacePoint(const TriangleMesh& mesh, const std::vector<T>& pointValue,
+                 const ClosestPoint& c) {
     const auto& t = mesh.triangles[size_t(c.triangle)];
     const Vec3d& b = c.barycentric;
     return b[0] * pointValue[t[0]] + b[1] * pointValue[t[1]] + b[2] * pointValue[t[2]];
@@ -56,9 +59,9 @@ T atSurfacePoint(const TriangleMesh& mesh, const std::vector<T>& pointValue, con
 
 }  // namespace
 
-openvdb::FloatGrid::Ptr MeshSdf::buildBand(const openvdb::math::Transform& transform, double halfWidthVoxels,
-                                           const openvdb::MaskGrid* where, BandStats* stats,
-                                           SurfaceFields* fields) const {
+openvdb::FloatGrid::Ptr MeshSdf::buildBand(const openvdb::math::Transform& transform,
+                                           double halfWidthVoxels, const openvdb::MaskGrid* where,
+                                           BandStats* stats, SurfaceFields* fields) const {
     const auto t0 = std::chrono::steady_clock::now();
     const Impl& m = *impl_;
     checkSurfaceFields(m.mesh, fields);
@@ -107,7 +110,8 @@ openvdb::FloatGrid::Ptr MeshSdf::buildBand(const openvdb::math::Transform& trans
             const openvdb::Coord a8(a[0] & ~7, a[1] & ~7, a[2] & ~7);
             for (int i = a8[0]; i <= b[0]; i += 8)
                 for (int j = a8[1]; j <= b[1]; j += 8)
-                    for (int k = a8[2]; k <= b[2]; k += 8) candidates.touchLeaf(openvdb::Coord(i, j, k));
+                    for (int k = a8[2]; k <= b[2]; k += 8)
+                        candidates.touchLeaf(openvdb::Coord(i, j, k));
         }
         for (auto it = candidates.cbeginLeaf(); it; ++it) {
             const openvdb::Coord o = it->origin();
@@ -134,10 +138,11 @@ openvdb::FloatGrid::Ptr MeshSdf::buildBand(const openvdb::math::Transform& trans
     // The surface fields: a leaf for each of φ's leaves that gets an active voxel, made
     // by the pass that fills it and added to the tree afterwards (one thread).
     using VelocityLeaf = openvdb::Vec3fTree::LeafNodeType;
-    std::vector<std::unique_ptr<VelocityLeaf>> velocityLeaves(pointVelocity ? leaves.leafCount() : 0);
+    std::vector<std::unique_ptr<VelocityLeaf>> velocityLeaves(pointVelocity ? leaves.leafCount()
+                                                                            : 0);
     std::vector<std::unique_ptr<LeafT>> angleLeaves(pointAngle ? leaves.leafCount() : 0);
     const float angleBackground = fields ? float(fields->contactAngleBackground) : 0.f;
-    leaves.foreach([&](LeafT& leaf, size_t leafIndex) {
+    leaves.foreach ([&](LeafT& leaf, size_t leafIndex) {
         const openvdb::Coord o = leaf.origin();
         auto setFields = [&](openvdb::Index n, const ClosestPoint& c) {
             if (pointVelocity) {
@@ -151,7 +156,8 @@ openvdb::FloatGrid::Ptr MeshSdf::buildBand(const openvdb::math::Transform& trans
                 al->setValueOn(n, float(atSurfacePoint(m.mesh, *pointAngle, c)));
             }
         };
-        const Impl::Query centre = m.query(transform.indexToWorld(o.asVec3d() + Vec3d(3.5)), nullptr);
+        const Impl::Query centre =
+            m.query(transform.indexToWorld(o.asVec3d() + Vec3d(3.5)), nullptr);
         int64_t nq = 1, ncut = 0, nwinding = centre.signByWinding;
         if (centre.c.distance > width + halfDiagonal) {
             leaf.fill(centre.phi < 0 ? -background : background, false);
@@ -238,7 +244,8 @@ openvdb::FloatGrid::Ptr MeshSdf::buildBand(const openvdb::math::Transform& trans
         stats->rimCutVoxels = rimCut.load();
         stats->windingSigns = windingSigns.load();
         stats->activeVoxels = int64_t(tree.activeVoxelCount());
-        stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        stats->seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
     return grid;
 }

@@ -40,7 +40,7 @@ std::array<openvdb::FloatGrid::Ptr, 3> computeFaceWeights(const GridGeometry& g,
         w[a]->setTransform(g.transform());
         w[a]->tree().topologyUnion(mask.tree());
         openvdb::tree::LeafManager<openvdb::FloatTree> leaves(w[a]->tree());
-        leaves.foreach([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
+        leaves.foreach ([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
             for (auto it = leaf.beginValueOn(); it; ++it)
                 it.setValue(float(faceOpenFraction(g, solids, it.getCoord(), a)));
         });

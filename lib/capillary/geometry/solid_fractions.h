@@ -39,8 +39,10 @@ inline double triangleFractionInside(double a, double b, double c) {
     // Rotate so that `a` is the odd one out (the only inside vertex, or the only outside
     // one); the denominators below are then strictly nonzero.
     const bool oddInside = n == 1;
-    if ((b <= 0) == oddInside) std::swap(a, b);
-    else if ((c <= 0) == oddInside) std::swap(a, c);
+    if ((b <= 0) == oddInside)
+        std::swap(a, b);
+    else if ((c <= 0) == oddInside)
+        std::swap(a, c);
     const double f = a * a / ((a - b) * (a - c));
     return oddInside ? f : 1 - f;
 }

@@ -61,14 +61,16 @@ SolidSet::SolidSet(const std::vector<Collider>& colliders, const GridGeometry& g
         if (c.isMesh) {
             s->motion = std::make_unique<ColliderMotion>(c.mesh, c.name);
             checkPlausibleSize(s->motion->mesh(), geometry.dx());
-            if (hasVaryingContactAngle(c)) s->pointContactAngle = vertexContactAngles(c, s->motion->mesh());
+            if (hasVaryingContactAngle(c))
+                s->pointContactAngle = vertexContactAngles(c, s->motion->mesh());
         }
         solids_.push_back(std::move(s));
     }
 }
 
 bool SolidSet::hasMeshes() const {
-    return std::any_of(solids_.begin(), solids_.end(), [](const auto& s) { return bool(s->motion); });
+    return std::any_of(solids_.begin(), solids_.end(),
+                       [](const auto& s) { return bool(s->motion); });
 }
 
 // A static mesh's band is kept while the fluid stays inside the region it was built
@@ -82,13 +84,15 @@ void SolidSet::moveStatic(Solid& s, const openvdb::MaskGrid& where) {
     if (s.covered) {
         openvdb::MaskTree outside(where.tree());
         outside.topologyDifference(s.covered->tree());
-        if (outside.activeVoxelCount() == 0) return;  // (empty() is false: the difference keeps its nodes)
+        if (outside.activeVoxelCount() == 0)
+            return;  // (empty() is false: the difference keeps its nodes)
     }
     if (!s.staticSdf) s.staticSdf = std::make_unique<MeshSdf>(s.motion->meshAt(0));
     openvdb::MaskGrid::Ptr region = openvdb::MaskGrid::create(false);
     region->setTransform(geometry_.transform());
     region->tree().topologyUnion(where.tree());
-    openvdb::tools::dilateActiveValues(region->tree(), kStaticMarginVoxels, openvdb::tools::NN_FACE_EDGE_VERTEX,
+    openvdb::tools::dilateActiveValues(region->tree(), kStaticMarginVoxels,
+                                       openvdb::tools::NN_FACE_EDGE_VERTEX,
                                        openvdb::tools::EXPAND_TILES);
     if (s.covered) region->tree().topologyUnion(s.covered->tree());
     SurfaceFields f = s.fields(nullptr);
@@ -110,7 +114,8 @@ void SolidSet::moveTo(double t0, double t1, const openvdb::MaskGrid& where) {
         const std::vector<openvdb::Vec3d> p0 = s.motion->pointsAt(t0);
         TriangleMesh m1 = s.motion->meshAt(t1);
         std::vector<openvdb::Vec3d> pointVelocity(p0.size());
-        for (size_t i = 0; i < p0.size(); ++i) pointVelocity[i] = (m1.points[i] - p0[i]) / (t1 - t0);
+        for (size_t i = 0; i < p0.size(); ++i)
+            pointVelocity[i] = (m1.points[i] - p0[i]) / (t1 - t0);
         const MeshSdf sdf(std::move(m1));
         SurfaceFields f = s.fields(&pointVelocity);
         s.phi = sdf.buildBand(transform, s.bandVoxels, &where, nullptr, &f);
@@ -199,7 +204,8 @@ double SolidSet::contactAngle(const openvdb::Vec3d& x) const {
     }
     if (!s->motion && !s->collider.contactAngleRegions.empty()) {
         // The surface point nearest x (a box's gradient is exact away from its edges).
-        const openvdb::Vec3d n = signedDistanceGradient(s->collider.shape, x, 0.25 * geometry_.dx());
+        const openvdb::Vec3d n =
+            signedDistanceGradient(s->collider.shape, x, 0.25 * geometry_.dx());
         return surfaceContactAngle(s->collider, x - phi * n);
     }
     return backgroundContactAngle(s->collider);
@@ -210,7 +216,9 @@ bool SolidSet::hasContactAngles() const {
                        [](const auto& s) { return s->collider.contactAngleDegrees.has_value(); });
 }
 
-openvdb::FloatGrid::ConstPtr SolidSet::meshPhi(size_t collider) const { return solids_.at(collider)->phi; }
+openvdb::FloatGrid::ConstPtr SolidSet::meshPhi(size_t collider) const {
+    return solids_.at(collider)->phi;
+}
 openvdb::Vec3fGrid::ConstPtr SolidSet::meshVelocity(size_t collider) const {
     return solids_.at(collider)->velocity;
 }

@@ -69,8 +69,10 @@ void checkBinaryStlFinite(const std::string& path) {
         for (int c = 0; c < 3; ++c)
             for (int a = 0; a < 3; ++a)
                 if (!std::isfinite(v[3 + 3 * c + a]))
-                    throw Error(path, fmt::format("face {} corner {} has a non-finite coordinate ({}, {}, {})",
-                                                  t, c, v[3 + 3 * c], v[4 + 3 * c], v[5 + 3 * c]));
+                    throw Error(
+                        path,
+                        fmt::format("face {} corner {} has a non-finite coordinate ({}, {}, {})", t,
+                                    c, v[3 + 3 * c], v[4 + 3 * c], v[5 + 3 * c]));
     }
 }
 
@@ -99,7 +101,8 @@ TriangleMesh loadTriangleMesh(const std::string& path, double scale, const openv
     namespace fs = std::filesystem;
     std::error_code ec;
     if (!fs::exists(path, ec)) throw Error(path, "cannot read the mesh file: no such file");
-    if (fs::is_directory(path, ec)) throw Error(path, "cannot read the mesh file: it is a directory");
+    if (fs::is_directory(path, ec))
+        throw Error(path, "cannot read the mesh file: it is a directory");
     CAPILLARY_REQUIRE(std::isfinite(scale) && scale > 0, path,
                       fmt::format("mesh scale must be finite and > 0, got {}", scale));
 
@@ -117,8 +120,9 @@ TriangleMesh loadTriangleMesh(const std::string& path, double scale, const openv
         throw Error(path, fmt::format("cannot read the mesh file: {}", e.what()));
     }
     if (!ok)
-        throw Error(path, "cannot read the mesh file: not a valid OFF, OBJ, PLY or STL mesh "
-                          "(bad syntax, non-numeric or NaN/Inf coordinates, or unknown extension)");
+        throw Error(path,
+                    "cannot read the mesh file: not a valid OFF, OBJ, PLY or STL mesh "
+                    "(bad syntax, non-numeric or NaN/Inf coordinates, or unknown extension)");
     if (polys.empty()) throw Error(path, "the mesh has no faces");
 
     // 2. Coordinates: finite after scale and offset, named by the file's vertex index.
@@ -135,11 +139,13 @@ TriangleMesh loadTriangleMesh(const std::string& path, double scale, const openv
     }
     for (std::size_t f = 0; f < polys.size(); ++f) {
         if (polys[f].size() < 3)
-            throw Error(path, fmt::format("face {} has {} corners (need at least 3)", f, polys[f].size()));
+            throw Error(
+                path, fmt::format("face {} has {} corners (need at least 3)", f, polys[f].size()));
         for (std::size_t c : polys[f])
             if (c >= pts.size())
-                throw Error(path, fmt::format("face {} uses vertex {}, but the file has {} vertices", f,
-                                              c, pts.size()));
+                throw Error(
+                    path, fmt::format("face {} uses vertex {}, but the file has {} vertices", f, c,
+                                      pts.size()));
     }
 
     // 3. Merge duplicate points (exact equality) so faces share corners. Indices of
@@ -154,7 +160,8 @@ TriangleMesh loadTriangleMesh(const std::string& path, double scale, const openv
             m.points.push_back(scale * openvdb::Vec3d(pts[i].x(), pts[i].y(), pts[i].z()) + offset);
             pointAt.emplace(pts[i], uint32_t(i));
         }
-        for (std::size_t v = 0; v < filePoints.size(); ++v) m.pointOfFileVertex[v] = pointAt.at(filePoints[v]);
+        for (std::size_t v = 0; v < filePoints.size(); ++v)
+            m.pointOfFileVertex[v] = pointAt.at(filePoints[v]);
     } else {
         std::iota(m.pointOfFileVertex.begin(), m.pointOfFileVertex.end(), 0u);
     }
@@ -165,7 +172,8 @@ TriangleMesh loadTriangleMesh(const std::string& path, double scale, const openv
         const Polygon& poly = polys[f];
         bool removedAny = false;
         for (std::size_t k = 1; k + 1 < poly.size(); ++k) {
-            const std::array<uint32_t, 3> t{uint32_t(poly[0]), uint32_t(poly[k]), uint32_t(poly[k + 1])};
+            const std::array<uint32_t, 3> t{uint32_t(poly[0]), uint32_t(poly[k]),
+                                            uint32_t(poly[k + 1])};
             if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] ||
                 zeroArea(m.points[t[0]], m.points[t[1]], m.points[t[2]])) {
                 removedAny = true;
@@ -180,8 +188,8 @@ TriangleMesh loadTriangleMesh(const std::string& path, double scale, const openv
         }
     }
     if (m.removedZeroAreaFaces > 0)
-        spdlog::warn("{}: removed {} zero-area face(s) (first: face {})", path, m.removedZeroAreaFaces,
-                     firstRemoved);
+        spdlog::warn("{}: removed {} zero-area face(s) (first: face {})", path,
+                     m.removedZeroAreaFaces, firstRemoved);
     if (m.triangles.empty()) throw Error(path, "every face of the mesh has zero area");
 
     // 5. Orientation: pseudo-normal signs need the faces counter-clockwise seen from
@@ -197,11 +205,13 @@ TriangleMesh loadTriangleMesh(const std::string& path, double scale, const openv
     if (options.checkSelfIntersections) {
         m.selfIntersectionCheck = selfIntersects(m);
         if (m.selfIntersectionCheck == 1)
-            spdlog::warn("{}: the mesh intersects itself; where parts overlap, the collider is their "
-                         "union (signs from the winding number there)",
-                         path);
+            spdlog::warn(
+                "{}: the mesh intersects itself; where parts overlap, the collider is their "
+                "union (signs from the winding number there)",
+                path);
         else if (m.selfIntersectionCheck < 0)
-            spdlog::warn("{}: the mesh is not a manifold surface; self-intersections not checked", path);
+            spdlog::warn("{}: the mesh is not a manifold surface; self-intersections not checked",
+                         path);
     } else {
         m.selfIntersectionCheck = -1;
     }
@@ -209,7 +219,8 @@ TriangleMesh loadTriangleMesh(const std::string& path, double scale, const openv
 }
 
 void checkPlausibleSize(const TriangleMesh& mesh, double dx, double minVoxels, double maxVoxels) {
-    CAPILLARY_REQUIRE(dx > 0 && std::isfinite(dx), mesh.source, fmt::format("dx must be > 0, got {}", dx));
+    CAPILLARY_REQUIRE(dx > 0 && std::isfinite(dx), mesh.source,
+                      fmt::format("dx must be > 0, got {}", dx));
     const openvdb::BBoxd b = mesh.bounds();
     const openvdb::Vec3d e = b.extents();
     const double extent = std::max({e[0], e[1], e[2]});
@@ -220,11 +231,12 @@ void checkPlausibleSize(const TriangleMesh& mesh, double dx, double minVoxels, d
     double suggestion = std::pow(10.0, std::round(std::log10(0.5 / std::max(extent, 1e-300))));
     while (extent * suggestion / dx > maxVoxels) suggestion /= 10;
     while (extent * suggestion / dx < minVoxels) suggestion *= 10;
-    throw Error(mesh.source,
-                fmt::format("the mesh is {:.4g} m across ({:.4g} voxels of dx = {:.4g} m), outside the "
-                            "plausible [{:.4g}, {:.4g}] voxels: are its units metres? Multiply `scale` "
-                            "by {:g} (the mesh becomes {:.4g} m across)",
-                            extent, voxels, dx, minVoxels, maxVoxels, suggestion, extent * suggestion));
+    throw Error(
+        mesh.source,
+        fmt::format("the mesh is {:.4g} m across ({:.4g} voxels of dx = {:.4g} m), outside the "
+                    "plausible [{:.4g}, {:.4g}] voxels: are its units metres? Multiply `scale` "
+                    "by {:g} (the mesh becomes {:.4g} m across)",
+                    extent, voxels, dx, minVoxels, maxVoxels, suggestion, extent * suggestion));
 }
 
 }  // namespace capillary

@@ -47,7 +47,7 @@ struct TriangleMesh {
     int64_t removedZeroAreaFaces = 0;
     int64_t mergedDuplicatePoints = 0;
     bool reversedOrientation = false;  // the file's faces were wound inward and got reversed
-    int selfIntersectionCheck = 0;  // 1 intersects, 0 does not, -1 not checked (non-manifold)
+    int selfIntersectionCheck = 0;     // 1 intersects, 0 does not, -1 not checked (non-manifold)
 
     openvdb::BBoxd bounds() const;
 };

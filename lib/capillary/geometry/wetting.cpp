@@ -55,7 +55,8 @@ std::vector<double> vertexContactAngles(const Collider& c, const TriangleMesh& r
 
 std::vector<double> readVertexContactAngles(const std::string& path, size_t vertices) {
     std::ifstream in(path);
-    CAPILLARY_REQUIRE(in, path, "cannot read the contact-angle vertex file (missing or unreadable)");
+    CAPILLARY_REQUIRE(in, path,
+                      "cannot read the contact-angle vertex file (missing or unreadable)");
     std::vector<double> angle;
     angle.reserve(vertices);
     std::string line;
@@ -69,15 +70,17 @@ std::vector<double> readVertexContactAngles(const std::string& path, size_t vert
             CAPILLARY_REQUIRE(ec == std::errc() && end == w.data() + w.size() && std::isfinite(v),
                               fmt::format("{}:{}", path, lineNo),
                               fmt::format("expected a contact angle in degrees, found '{}'", w));
-            CAPILLARY_REQUIRE(v >= 0 && v <= 180, fmt::format("{}:{}", path, lineNo),
-                              fmt::format("expected a contact angle in [0, 180] deg, found {} (vertex {})", v,
-                                          angle.size()));
+            CAPILLARY_REQUIRE(
+                v >= 0 && v <= 180, fmt::format("{}:{}", path, lineNo),
+                fmt::format("expected a contact angle in [0, 180] deg, found {} (vertex {})", v,
+                            angle.size()));
             angle.push_back(v);
         }
     }
-    CAPILLARY_REQUIRE(angle.size() == vertices, path,
-                      fmt::format("expected one contact angle per vertex of the mesh file ({}), found {}",
-                                  vertices, angle.size()));
+    CAPILLARY_REQUIRE(
+        angle.size() == vertices, path,
+        fmt::format("expected one contact angle per vertex of the mesh file ({}), found {}",
+                    vertices, angle.size()));
     return angle;
 }
 

@@ -60,8 +60,9 @@ int32_t WindingNumber::build(uint32_t begin, uint32_t end, const std::vector<Vec
         const Vec3d e = hi - lo;
         const int axis = e[0] >= e[1] && e[0] >= e[2] ? 0 : (e[1] >= e[2] ? 1 : 2);
         const uint32_t mid = begin + (end - begin) / 2;
-        std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
-                         [&](uint32_t a, uint32_t b) { return centres[a][axis] < centres[b][axis]; });
+        std::nth_element(
+            order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
+            [&](uint32_t a, uint32_t b) { return centres[a][axis] < centres[b][axis]; });
         node.left = build(begin, mid, centres);
         node.right = build(mid, end, centres);
     }
@@ -90,8 +91,8 @@ double WindingNumber::at(const Vec3d& x, int64_t skipTriangle) const {
         const Node& n = nodes_[size_t(stack[--top])];
         const Vec3d r = n.centroid - x;
         const double d = r.length();
-        const bool holdsSkipped =
-            skipTriangle >= 0 && rank_[size_t(skipTriangle)] >= n.begin && rank_[size_t(skipTriangle)] < n.end;
+        const bool holdsSkipped = skipTriangle >= 0 && rank_[size_t(skipTriangle)] >= n.begin &&
+                                  rank_[size_t(skipTriangle)] < n.end;
         if (d > beta_ * n.radius && !holdsSkipped) {
             omega += n.areaNormal.dot(r) / (d * d * d);
         } else if (n.left < 0) {

@@ -46,11 +46,11 @@ public:
 
 private:
     struct Node {
-        openvdb::Vec3d centroid{0.0};  // area-weighted centroid of the node's triangles
+        openvdb::Vec3d centroid{0.0};    // area-weighted centroid of the node's triangles
         openvdb::Vec3d areaNormal{0.0};  // Σ area · unit normal
-        double radius = 0;             // max distance from centroid to a corner
-        uint32_t begin = 0, end = 0;   // range of order_
-        int32_t left = -1, right = -1; // children; -1 for a leaf
+        double radius = 0;               // max distance from centroid to a corner
+        uint32_t begin = 0, end = 0;     // range of order_
+        int32_t left = -1, right = -1;   // children; -1 for a leaf
     };
     int32_t build(uint32_t begin, uint32_t end, const std::vector<openvdb::Vec3d>& centres);
     double solidAngle(uint32_t t, const openvdb::Vec3d& x) const;

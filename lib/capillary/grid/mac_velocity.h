@@ -47,7 +47,8 @@ public:
     MacSampler(const MacVelocity& u, const GridGeometry& g, WallGhost walls)
         : acc_{u.comp[0]->getConstAccessor(), u.comp[1]->getConstAccessor(),
                u.comp[2]->getConstAccessor()},
-          cells_(g.cells()), walls_(walls) {}
+          cells_(g.cells()),
+          walls_(walls) {}
 
     // Component a at index-space position s; if grad != nullptr, also ∇u_a in index
     // units (divide by dx for world units).

@@ -14,7 +14,8 @@ namespace capillary {
 
 StatsCsv::StatsCsv(const std::string& path) : path_(path), tmp_(path + ".tmp"), out_(tmp_) {
     if (!out_) throw Error(path, "cannot open for writing");
-    out_ << "step,time,dt,dt_limit,particles,fluid_cells,volume,liquid_volume,kinetic_energy,max_speed,"
+    out_ << "step,time,dt,dt_limit,particles,fluid_cells,volume,liquid_volume,kinetic_energy,max_"
+            "speed,"
             "pressure_iterations,pressure_residual,viscosity_iterations,reseed_added,"
             "reseed_relocated,emitted";
     for (int i = 0; i < int(Stage::Count); ++i) out_ << ",seconds_" << stageName(Stage(i));
@@ -22,11 +23,11 @@ StatsCsv::StatsCsv(const std::string& path) : path_(path), tmp_(path + ".tmp"), 
 }
 
 void StatsCsv::append(const SubstepStats& s) {
-    out_ << fmt::format("{},{:.9g},{:.9g},{},{},{},{:.9g},{:.9g},{:.9g},{:.9g},{},{:.6g},{},{},{},{}",
-                        s.step, s.time, s.dt, stepLimitName(s.limit), s.particles, s.fluidCells,
-                        s.volume, s.liquidVolume, s.kineticEnergy, s.maxSpeed, s.pressureIterations,
-                        s.pressureResidual, s.viscosityIterations, s.reseedAdded,
-                        s.reseedRelocated, s.emitted);
+    out_ << fmt::format(
+        "{},{:.9g},{:.9g},{},{},{},{:.9g},{:.9g},{:.9g},{:.9g},{},{:.6g},{},{},{},{}", s.step,
+        s.time, s.dt, stepLimitName(s.limit), s.particles, s.fluidCells, s.volume, s.liquidVolume,
+        s.kineticEnergy, s.maxSpeed, s.pressureIterations, s.pressureResidual,
+        s.viscosityIterations, s.reseedAdded, s.reseedRelocated, s.emitted);
     for (double t : s.seconds.seconds) out_ << fmt::format(",{:.6g}", t);
     out_ << '\n';
 }

@@ -37,7 +37,9 @@ RunTotals runScene(const Scene& scene, const RunOptions& options) {
     if (root) {
         std::error_code ec;
         fs::create_directories(options.outDir, ec);
-        if (ec) throw Error(options.outDir, fmt::format("cannot create output folder: {}", ec.message()));
+        if (ec)
+            throw Error(options.outDir,
+                        fmt::format("cannot create output folder: {}", ec.message()));
     }
 
     const double frameLength = 1.0 / scene.time.fps;
@@ -76,8 +78,8 @@ RunTotals runScene(const Scene& scene, const RunOptions& options) {
     totals.wallSeconds = elapsed();
     if (root) {
         stats->close();
-        writeRunJson((fs::path(options.outDir) / "run.json").string(), scene,
-                     options.petscOptions, totals);
+        writeRunJson((fs::path(options.outDir) / "run.json").string(), scene, options.petscOptions,
+                     totals);
     }
     return totals;
 }

@@ -24,10 +24,11 @@ openvdb::FloatGrid::Ptr solidDistanceNear(const GridGeometry& g, const SolidSet&
     phiS->setTransform(g.transform());
     phiS->tree().topologyUnion(band.tree());
     tree::LeafManager<FloatTree> leaves(phiS->tree());
-    leaves.foreach([&](FloatTree::LeafNodeType& leaf, size_t) {
+    leaves.foreach ([&](FloatTree::LeafNodeType& leaf, size_t) {
         for (auto it = leaf.beginValueOn(); it; ++it) {
             const double d = solids.phi(g.cellCenter(it.getCoord()));
-            if (d <= reach) it.setValue(float(d));
+            if (d <= reach)
+                it.setValue(float(d));
             else {
                 it.setValue(float(reach));
                 it.setValueOff();
@@ -80,16 +81,16 @@ openvdb::FloatGrid::Ptr extrapolateContactAngle(const GridGeometry& g,
     const FloatGrid::Ptr near = fluidNearSolids(phiF, *phiS, margin);
     // (With no surface near the solids the sweeps do not run and leave ±FLT_MAX: Algorithm 1
     // skips those voxels, and the write-back clamps them to air or liquid by sign.)
-    const FloatGrid::Ptr particles = tools::dilateSdf(
-        *near, reachVoxels, tools::NN_FACE_EDGE_VERTEX, /*nIter=*/1,
-        tools::FastSweepingDomain::SWEEP_GREATER_THAN_ISOVALUE);
+    const FloatGrid::Ptr particles =
+        tools::dilateSdf(*near, reachVoxels, tools::NN_FACE_EDGE_VERTEX, /*nIter=*/1,
+                         tools::FastSweepingDomain::SWEEP_GREATER_THAN_ISOVALUE);
     FloatGrid::Ptr wet = particles->deepCopy();
     wet->tree().topologyUnion(phiS->tree());
 
     // Algorithm 1 in the solid voxels of colliders with a contact angle.
     const double depth = params.depthVoxels * dx;
     tree::LeafManager<FloatTree> leaves(wet->tree());
-    leaves.foreach([&](FloatTree::LeafNodeType& leaf, size_t) {
+    leaves.foreach ([&](FloatTree::LeafNodeType& leaf, size_t) {
         auto s = phiS->getConstAccessor();
         auto p = particles->getConstUnsafeAccessor();
         for (auto it = leaf.beginValueOn(); it; ++it) {
@@ -121,11 +122,13 @@ openvdb::FloatGrid::Ptr extrapolateContactAngle(const GridGeometry& g,
         alpha->setTransform(g.transform());
         alpha->tree().topologyUnion(phiS->tree());
         tree::LeafManager<FloatTree> a(alpha->tree());
-        a.foreach([&](FloatTree::LeafNodeType& leaf, size_t) {
+        a.foreach ([&](FloatTree::LeafNodeType& leaf, size_t) {
             auto s = phiS->getConstAccessor();
             for (auto it = leaf.beginValueOn(); it; ++it)
                 it.setValue(s.getValue(it.getCoord()) <= 0.f &&
-                                    s.getValue(it.getCoord()) >= -smoothReach ? 1.f : 0.f);
+                                    s.getValue(it.getCoord()) >= -smoothReach
+                                ? 1.f
+                                : 0.f);
         });
         tools::Filter<FloatGrid, FloatGrid> filter(*wet);
         filter.gaussian(/*width=*/1, params.smoothingIterations, alpha.get());
@@ -139,7 +142,7 @@ openvdb::FloatGrid::Ptr extrapolateContactAngle(const GridGeometry& g,
     // Only the solid voxels join φf's topology (phiS is not read past here, so it keeps
     // those alone): the band's voxels outside the solids keep stage 3's activity, and no
     // inactive ±background value turns active there.
-    tree::LeafManager<FloatTree>(phiS->tree()).foreach([](FloatTree::LeafNodeType& leaf, size_t) {
+    tree::LeafManager<FloatTree>(phiS->tree()).foreach ([](FloatTree::LeafNodeType& leaf, size_t) {
         for (auto it = leaf.beginValueOn(); it; ++it)
             if (*it > 0.f) it.setValueOff();
     });
@@ -147,13 +150,14 @@ openvdb::FloatGrid::Ptr extrapolateContactAngle(const GridGeometry& g,
     result->tree().topologyUnion(phiS->tree());
     const float limit = float(margin * dx);
     tree::LeafManager<FloatTree> out(result->tree());
-    out.foreach([&](FloatTree::LeafNodeType& leaf, size_t) {
+    out.foreach ([&](FloatTree::LeafNodeType& leaf, size_t) {
         auto s = phiS->getConstAccessor();
         auto w = wet->getConstAccessor();
         for (auto it = leaf.beginValueOn(); it; ++it) {
             if (!s.isValueOn(it.getCoord())) continue;
             const float v = w.getValue(it.getCoord());  // NaN: keep φf's side, at the clamp
-            it.setValue(std::isnan(v) ? (*it < 0.f ? -limit : limit) : std::clamp(v, -limit, limit));
+            it.setValue(std::isnan(v) ? (*it < 0.f ? -limit : limit)
+                                      : std::clamp(v, -limit, limit));
         }
     });
     wet = result;

@@ -77,9 +77,9 @@
 namespace capillary {
 
 struct ContactAngleParams {
-    double depthVoxels = 4;            // Algorithm 1 where φf < depth·dx (the talk: 4)
-    int smoothingIterations = 0;       // Gaussian passes near the solid (the talk: 1)
-    double smoothingBandVoxels = 2;    // ... within this many voxels of its surface
+    double depthVoxels = 4;          // Algorithm 1 where φf < depth·dx (the talk: 4)
+    int smoothingIterations = 0;     // Gaussian passes near the solid (the talk: 1)
+    double smoothingBandVoxels = 2;  // ... within this many voxels of its surface
 };
 
 // The continued φf at one solid voxel (Algorithm 1 with the tangential distance read at

@@ -27,9 +27,7 @@ namespace {
 double meanCurvatureSum(const openvdb::FloatGrid::ConstAccessor& acc, const openvdb::Coord& c,
                         double dx, const openvdb::Vec3d* wallNormal = nullptr,
                         double* acrossWall = nullptr) {
-    auto f = [&](int i, int j, int k) {
-        return double(acc.getValue(c.offsetBy(i, j, k))) / dx;
-    };
+    auto f = [&](int i, int j, int k) { return double(acc.getValue(c.offsetBy(i, j, k))) / dx; };
     const double f0 = f(0, 0, 0);
     const double fx = 0.5 * (f(1, 0, 0) - f(-1, 0, 0));
     const double fy = 0.5 * (f(0, 1, 0) - f(0, -1, 0));
@@ -62,7 +60,9 @@ double meanCurvatureSum(const openvdb::FloatGrid::ConstAccessor& acc, const open
 }
 
 // An interface crossing in the fit's frame (u, v in voxels) and its weight.
-struct Crossing { double u, v, w; };
+struct Crossing {
+    double u, v, w;
+};
 
 // κ at c from a weighted least-squares paraboloid through the interface crossings (see the
 // header): h(u, v) = a + b u + c v + d u² + e uv + f v² in the frame (t1, t2, n) at c, n the
@@ -94,7 +94,8 @@ bool fittedCurvature(const GridGeometry& g, const openvdb::FloatGrid::ConstAcces
                 const int rim = (i == 0 || i == side - 1) + (j == 0 || j == side - 1) +
                                 (l == 0 || l == side - 1);
                 if (rim > 1) continue;
-                cube[i][j][l] = double(p.getValue(g.mirrorInside(c.offsetBy(lo + i, lo + j, lo + l))));
+                cube[i][j][l] =
+                    double(p.getValue(g.mirrorInside(c.offsetBy(lo + i, lo + j, lo + l))));
             }
     auto at = [&](int i, int j, int l) { return cube[i - lo][j - lo][l - lo]; };
     Vec3d n(at(1, 0, 0) - at(-1, 0, 0), at(0, 1, 0) - at(0, -1, 0), at(0, 0, 1) - at(0, 0, -1));
@@ -144,7 +145,8 @@ bool fittedCurvature(const GridGeometry& g, const openvdb::FloatGrid::ConstAcces
     // is ≥ 1 the differences stand (−31% … +22% there, convex;
     // tests/physics/test_curvature.cpp, ThinStreamsAndDropletsStayConvex).
     {
-        const double mid = x[3] + x[5], dev = std::hypot(x[3] - x[5], x[4]);  // eigenvalues of H: mid ± dev
+        const double mid = x[3] + x[5],
+                     dev = std::hypot(x[3] - x[5], x[4]);  // eigenvalues of H: mid ± dev
         if ((std::abs(mid) + dev) * (radius + 1) >= 1) return false;
     }
     // The quartic a sphere or a cylinder adds to the paraboloid, h = ½ ρᵀHρ + (ρᵀHρ)(ρᵀH²ρ)/8
@@ -216,7 +218,7 @@ openvdb::FloatGrid::Ptr computeCurvature(const GridGeometry& g, const openvdb::F
         across->tree().topologyUnion(kappa->tree());
     }
     tree::LeafManager<FloatTree> leaves(kappa->tree());
-    leaves.foreach([&](FloatTree::LeafNodeType& leaf, size_t) {
+    leaves.foreach ([&](FloatTree::LeafNodeType& leaf, size_t) {
         auto acc = source->getConstAccessor();
         std::optional<FloatGrid::Accessor> out;
         if (across) out.emplace(across->getAccessor());
@@ -245,14 +247,17 @@ openvdb::FloatGrid::Ptr computeCurvature(const GridGeometry& g, const openvdb::F
             double k = 0, kw = 0;
             const openvdb::Vec3d* n = wallNormal ? &*wallNormal : nullptr;
             const bool fitted = fit && fittedCurvature(g, acc, c, params.fitRadius, dx, &k, n, &kw);
-            const bool differencesAcross = n && !fitted && std::abs(acc.getValue(c)) < differencesReach;
+            const bool differencesAcross =
+                n && !fitted && std::abs(acc.getValue(c)) < differencesReach;
             if (!fitted || !read) {
                 double kd = 0;
                 k = meanCurvatureSum(acc, c, dx, differencesAcross ? n : nullptr, &kd);
                 if (differencesAcross) kw = kd;
             }
-            if (n && (fitted || differencesAcross)) out->setValue(c, std::clamp(float(kw), -kMax, kMax));
-            else if (out) out->setValueOff(c, 0.f);
+            if (n && (fitted || differencesAcross))
+                out->setValue(c, std::clamp(float(kw), -kMax, kMax));
+            else if (out)
+                out->setValueOff(c, 0.f);
             it.setValue(std::clamp(float(k), -kMax, kMax));
         }
     });

@@ -67,8 +67,8 @@ namespace capillary {
 
 struct CurvatureParams {
     int smoothingIterations = 0;
-    double limit = 2.0;  // |κ| ≤ limit / dx
-    int fitRadius = 2;  // voxels; 0 = central differences only
+    double limit = 2.0;            // |κ| ≤ limit / dx
+    int fitRadius = 2;             // voxels; 0 = central differences only
     double wallReachVoxels = 2.0;  // the ghosts' reach, R / dx (fluid_sdf.h): where κ⊥ is given
 };
 

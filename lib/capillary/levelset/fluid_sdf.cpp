@@ -37,8 +37,8 @@ bool wettingGhost(const GridGeometry& g, const SolidSet& solids, const openvdb::
     double theta = solids.contactAngle(x);
     if (std::isnan(theta)) return false;
     if (acrossWalls && offset > 0) {  // the cloud's angle for a surface at θ (header)
-        const double kd = std::clamp(acrossWalls->getConstUnsafeAccessor().getValue(g.cellOf(source)) * offset,
-                                     -0.5, 0.5);
+        const double kd = std::clamp(
+            acrossWalls->getConstUnsafeAccessor().getValue(g.cellOf(source)) * offset, -0.5, 0.5);
         theta = std::acos(std::clamp(std::cos(theta) / (1 - kd), -1.0, 1.0));
     }
     const double dx = g.dx();
@@ -68,8 +68,8 @@ openvdb::points::PointDataGrid::Ptr makePointDataGrid(const GridGeometry& g,
         points::appendAttribute<Vec3f>(points->tree(), "v");
         points::PointAttributeVector<Vec3f> v(particles.velocity);
         points::populateAttribute<points::PointDataTree, tools::PointIndexTree,
-                                  points::PointAttributeVector<Vec3f>>(
-            points->tree(), index->tree(), "v", v);
+                                  points::PointAttributeVector<Vec3f>>(points->tree(),
+                                                                       index->tree(), "v", v);
     }
     points->setName("particles");
     return points;
@@ -107,8 +107,10 @@ openvdb::FloatGrid::Ptr buildFluidSdf(const GridGeometry& g, const Particles& pa
             bool ok = true;
             for (int a = 0; a < 3 && ok; ++a) {
                 if (!(mask & (1 << a))) continue;
-                if (near[a] == 0) ok = false;
-                else m[a] = float(near[a] < 0 ? 2 * lo[a] - x[a] : 2 * hi[a] - x[a]);
+                if (near[a] == 0)
+                    ok = false;
+                else
+                    m[a] = float(near[a] < 0 ? 2 * lo[a] - x[a] : 2 * hi[a] - x[a]);
             }
             if (ok) mirrored.position.push_back(m), source.push_back(p);
         }
@@ -119,9 +121,9 @@ openvdb::FloatGrid::Ptr buildFluidSdf(const GridGeometry& g, const Particles& pa
         const size_t n = mirrored.position.size();
         for (size_t i = 0; i < n; ++i) {
             openvdb::Vec3d ghost;
-            if (wettingGhost(g, *wettable, previous, previousAcrossWalls, params.ghostOffsetVoxels * dx,
-                             openvdb::Vec3d(mirrored.position[i]), openvdb::Vec3d(particles.position[source[i]]),
-                             reach, &ghost))
+            if (wettingGhost(g, *wettable, previous, previousAcrossWalls,
+                             params.ghostOffsetVoxels * dx, openvdb::Vec3d(mirrored.position[i]),
+                             openvdb::Vec3d(particles.position[source[i]]), reach, &ghost))
                 mirrored.position.push_back(openvdb::Vec3f(ghost));
         }
     }
@@ -138,10 +140,12 @@ openvdb::FloatGrid::Ptr buildFluidSdf(const GridGeometry& g, const Particles& pa
     // outermost particles (about 1–1.7 voxels), and the cells past it read the
     // background, which the redistancing sets to the largest distance it found. The
     // curvature's stencils reach 3 voxels, so the band is grown outward to `halfWidth`.
-    const int grow = params.halfWidth - int(std::floor(params.searchRadiusVoxels - params.radiusVoxels));
+    const int grow =
+        params.halfWidth - int(std::floor(params.searchRadiusVoxels - params.radiusVoxels));
     if (grow > 0)
-        if (FloatGrid::Ptr wider = tools::dilateSdf(*sdf, grow, tools::NN_FACE, /*nIter=*/1,
-                                                    tools::FastSweepingDomain::SWEEP_GREATER_THAN_ISOVALUE))
+        if (FloatGrid::Ptr wider =
+                tools::dilateSdf(*sdf, grow, tools::NN_FACE, /*nIter=*/1,
+                                 tools::FastSweepingDomain::SWEEP_GREATER_THAN_ISOVALUE))
             sdf = wider;
     sdf->setTransform(g.transform());
     sdf->setGridClass(GRID_LEVEL_SET);

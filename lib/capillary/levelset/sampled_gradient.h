@@ -16,14 +16,16 @@
 namespace capillary {
 
 template <typename Accessor>
-openvdb::Vec3d sampledGradient(const Accessor& acc, const GridGeometry& g, const openvdb::Vec3d& x) {
+openvdb::Vec3d sampledGradient(const Accessor& acc, const GridGeometry& g,
+                               const openvdb::Vec3d& x) {
     const double dx = g.dx();
     openvdb::Vec3d grad;
     for (int a = 0; a < 3; ++a) {
         openvdb::Vec3d e(0.0);
         e[a] = 0.5 * dx;
         grad[a] = (openvdb::tools::BoxSampler::sample(acc, g.worldToIndex(x + e)) -
-                   openvdb::tools::BoxSampler::sample(acc, g.worldToIndex(x - e))) / dx;
+                   openvdb::tools::BoxSampler::sample(acc, g.worldToIndex(x - e))) /
+                  dx;
     }
     return grad;
 }

@@ -38,7 +38,8 @@ void advectParticles(const GridGeometry& g, const MacVelocity& u, WallGhost wall
                 for (int b = 0; b < 3; ++b)
                     if (b != a) c(a, b) = -c(a, b), c(b, a) = -c(b, a);
             }
-            for (int a = 0; a < 3; ++a) x[a] = std::min(std::max(x[a], lo[a] + margin), hi[a] - margin);
+            for (int a = 0; a < 3; ++a)
+                x[a] = std::min(std::max(x[a], lo[a] + margin), hi[a] - margin);
             particles.position[p] = openvdb::Vec3f(x);
         }
     });

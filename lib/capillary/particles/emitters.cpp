@@ -62,7 +62,8 @@ EmitCounts Emitters::emit(double t0, double t1, const SolidSet& solids, uint64_t
 
         openvdb::Vec3d lo, hi;
         shapeBounds(e.shape, &lo, &hi);
-        for (int a = 0; a < 3; ++a) lo[a] = std::max(lo[a], dlo[a]), hi[a] = std::min(hi[a], dhi[a]);
+        for (int a = 0; a < 3; ++a)
+            lo[a] = std::max(lo[a], dlo[a]), hi[a] = std::min(hi[a], dhi[a]);
         const openvdb::Vec3f v(float(e.velocity[0]), float(e.velocity[1]), float(e.velocity[2]));
         const uint64_t key = (step << 20) + uint64_t(i);
         uint64_t draw = 0;
@@ -84,9 +85,10 @@ EmitCounts Emitters::emit(double t0, double t1, const SolidSet& solids, uint64_t
         counts.added += placed;
         if (placed < n) {
             counts.dropped += n - placed;
-            spdlog::warn("{}: {} of {} particles found no free point (inside a collider or "
-                         "outside the domain) at t = {:.6g} s and were dropped",
-                         e.name, n - placed, n, t1);
+            spdlog::warn(
+                "{}: {} of {} particles found no free point (inside a collider or "
+                "outside the domain) at t = {:.6g} s and were dropped",
+                e.name, n - placed, n, t1);
         }
     }
     return counts;

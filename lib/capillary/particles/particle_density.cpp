@@ -4,22 +4,19 @@
 
 namespace capillary {
 
-openvdb::FloatGrid::Ptr densityCorrectionDivergence(const GridGeometry& g,
-                                                    const openvdb::FloatGrid& phi,
-                                                    const MacVelocity& mass,
-                                                    const openvdb::MaskGrid& band,
-                                                    const SolidSet& solids,
-                                                    double n0, double beta, double dt) {
+openvdb::FloatGrid::Ptr densityCorrectionDivergence(
+    const GridGeometry& g, const openvdb::FloatGrid& phi, const MacVelocity& mass,
+    const openvdb::MaskGrid& band, const SolidSet& solids, double n0, double beta, double dt) {
     if (beta <= 0 || dt <= 0) return nullptr;
     auto target = openvdb::FloatGrid::create(0.f);
     target->setTransform(g.transform());
     target->tree().topologyUnion(band.tree());
     openvdb::tree::LeafManager<openvdb::FloatTree> leaves(target->tree());
-    leaves.foreach([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
+    leaves.foreach ([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
         auto phiAcc = phi.getConstAccessor();
         std::array<openvdb::FloatGrid::ConstAccessor, 3> m{mass.comp[0]->getConstAccessor(),
-                                                          mass.comp[1]->getConstAccessor(),
-                                                          mass.comp[2]->getConstAccessor()};
+                                                           mass.comp[1]->getConstAccessor(),
+                                                           mass.comp[2]->getConstAccessor()};
         for (auto it = leaf.beginValueOn(); it; ++it) {
             const openvdb::Coord c = it.getCoord();
             if (phiAcc.getValue(c) > -1.5 * g.dx()) continue;

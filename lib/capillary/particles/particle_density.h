@@ -31,8 +31,7 @@ openvdb::FloatGrid::Ptr densityCorrectionDivergence(const GridGeometry& g,
                                                     const openvdb::FloatGrid& phi,
                                                     const MacVelocity& mass,
                                                     const openvdb::MaskGrid& band,
-                                                    const SolidSet& solids,
-                                                    double particlesPerCell, double beta,
-                                                    double dt);
+                                                    const SolidSet& solids, double particlesPerCell,
+                                                    double beta, double dt);
 
 }  // namespace capillary

@@ -10,8 +10,9 @@
 namespace capillary {
 
 openvdb::Vec3d samplePointInCell(const openvdb::Coord& c, int i, int perCell, uint64_t seed) {
-    const uint64_t key = uint64_t(int64_t(c[0]) * 73856093 ^ int64_t(c[1]) * 19349663 ^
-                                  int64_t(c[2]) * 83492791) ^ (seed << 32);
+    const uint64_t key =
+        uint64_t(int64_t(c[0]) * 73856093 ^ int64_t(c[1]) * 19349663 ^ int64_t(c[2]) * 83492791) ^
+        (seed << 32);
     const int k = int(std::lround(std::cbrt(double(perCell))));
     openvdb::Vec3d s;
     if (k * k * k == perCell) {  // stratified with jitter
@@ -60,8 +61,10 @@ Shape insetShape(const GridGeometry& g, const SolidSet& solids, Shape s, double 
     const double tol = 1e-9 * g.dx();
     const Shape body = s;
     for (size_t a = 0; a < 3; ++a) {
-        if (s.min[a] > lo[a] + tol && !faceAgainstSolid(g, solids, body, int(a), 0)) s.min[a] += inset;
-        if (s.max[a] < hi[a] - tol && !faceAgainstSolid(g, solids, body, int(a), 1)) s.max[a] -= inset;
+        if (s.min[a] > lo[a] + tol && !faceAgainstSolid(g, solids, body, int(a), 0))
+            s.min[a] += inset;
+        if (s.max[a] < hi[a] - tol && !faceAgainstSolid(g, solids, body, int(a), 1))
+            s.max[a] -= inset;
     }
     return s;
 }
@@ -72,8 +75,8 @@ double seedingInset(double particleRadiusVoxels, int particlesPerCell, double dx
     return std::max(0.0, particleRadiusVoxels - 0.5 * spacing) * dx;
 }
 
-void seedBodies(const GridGeometry& g, const std::vector<FluidBody>& bodies,
-                const SolidSet& solids, int perCell, double inset, Particles& particles) {
+void seedBodies(const GridGeometry& g, const std::vector<FluidBody>& bodies, const SolidSet& solids,
+                int perCell, double inset, Particles& particles) {
     std::vector<Shape> shapes;
     for (const FluidBody& body : bodies) shapes.push_back(insetShape(g, solids, body.shape, inset));
     // Overlapping bodies: a point belongs to the first body that contains it (every body
@@ -106,7 +109,8 @@ void seedBodies(const GridGeometry& g, const std::vector<FluidBody>& bodies,
                 for (int k = std::max(0, clo[2]); k <= std::min(chi[2], g.cells()[2] - 1); ++k) {
                     const openvdb::Coord c(i, j, k);
                     for (int n = 0; n < perCell; ++n) {
-                        const openvdb::Vec3d x = g.indexToWorld(samplePointInCell(c, n, perCell, 0));
+                        const openvdb::Vec3d x =
+                            g.indexToWorld(samplePointInCell(c, n, perCell, 0));
                         if (signedDistance(s, x) >= 0 || inEarlierBody(b, x)) continue;
                         if (!solids.empty() && solids.phi(x) <= 0) continue;
                         const openvdb::Vec3d vel = v + w.cross(x - centre);
@@ -157,7 +161,7 @@ size_t passOnCrowdedExcess(const GridGeometry& g, const ParticleBins& bins,
             openvdb::Coord best;
             openvdb::Vec3d bestPoint;
             int fewest = std::numeric_limits<int>::max();  // the best neighbour's load
-            for (int dz = -1; dz <= 1; ++dz)  // x fastest: the first of equals wins
+            for (int dz = -1; dz <= 1; ++dz)               // x fastest: the first of equals wins
                 for (int dy = -1; dy <= 1; ++dy)
                     for (int dx = -1; dx <= 1; ++dx) {
                         const openvdb::Coord n = c.offsetBy(dx, dy, dz);
@@ -189,9 +193,8 @@ size_t passOnCrowdedExcess(const GridGeometry& g, const ParticleBins& bins,
 ReseedCounts reseedParticles(const GridGeometry& g, const ParticleBins& bins,
                              const openvdb::FloatGrid& phi, const openvdb::MaskGrid& band,
                              const MacVelocity& u, WallGhost walls, const SolidSet& solids,
-                             Transfer transfer,
-                             int perCell, int minPerCell, int maxPerCell, double depth,
-                             uint64_t step, Particles& particles) {
+                             Transfer transfer, int perCell, int minPerCell, int maxPerCell,
+                             double depth, uint64_t step, Particles& particles) {
     ReseedCounts counts;
     std::vector<char> keep(particles.size(), 1);
     Particles added;

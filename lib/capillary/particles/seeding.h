@@ -55,16 +55,17 @@ openvdb::Vec3d samplePointInCell(const openvdb::Coord& c, int i, int perCell, ui
 
 double seedingInset(double particleRadiusVoxels, int particlesPerCell, double dx);
 
-void seedBodies(const GridGeometry& g, const std::vector<FluidBody>& bodies,
-                const SolidSet& solids, int particlesPerCell, double inset, Particles& particles);
+void seedBodies(const GridGeometry& g, const std::vector<FluidBody>& bodies, const SolidSet& solids,
+                int particlesPerCell, double inset, Particles& particles);
 
-struct ReseedCounts { size_t added = 0, relocated = 0; };
+struct ReseedCounts {
+    size_t added = 0, relocated = 0;
+};
 
 ReseedCounts reseedParticles(const GridGeometry& g, const ParticleBins& bins,
                              const openvdb::FloatGrid& phi, const openvdb::MaskGrid& band,
                              const MacVelocity& u, WallGhost walls, const SolidSet& solids,
-                             Transfer transfer,
-                             int particlesPerCell, int minPerCell, int maxPerCell, double depth,
-                             uint64_t step, Particles& particles);
+                             Transfer transfer, int particlesPerCell, int minPerCell,
+                             int maxPerCell, double depth, uint64_t step, Particles& particles);
 
 }  // namespace capillary

@@ -5,7 +5,6 @@
 
 namespace capillary {
 
-
 void particlesToGrid(const GridGeometry& g, const Particles& particles, const ParticleBins& bins,
                      WallGhost walls, Transfer transfer, MacVelocity& u, MacVelocity& mass) {
     const bool apic = transfer == Transfer::Apic;
@@ -36,15 +35,18 @@ void particlesToGrid(const GridGeometry& g, const Particles& particles, const Pa
                                 double sign = 1;
                                 for (int b = 0; b < 3; ++b) {
                                     flip[b] = cell[b] != source[b];
-                                    if (flip[b] && (walls == WallGhost::NoSlip || b == a)) sign = -sign;
+                                    if (flip[b] && (walls == WallGhost::NoSlip || b == a))
+                                        sign = -sign;
                                 }
                                 auto [pb, pe] = reader.range(source);
                                 for (int p = pb; p < pe; ++p) {
-                                    openvdb::Vec3d s = g.worldToIndex(openvdb::Vec3d(particles.position[p]));
+                                    openvdb::Vec3d s =
+                                        g.worldToIndex(openvdb::Vec3d(particles.position[p]));
                                     for (int b = 0; b < 3; ++b)  // the walls at −½ and n − ½
-                                        if (flip[b]) s[b] = (cell[b] < 0 ? -1.0 : 2.0 * n[b] - 1) - s[b];
-                                    const double w = hat(s[0] - xf[0]) * hat(s[1] - xf[1]) *
-                                                     hat(s[2] - xf[2]);
+                                        if (flip[b])
+                                            s[b] = (cell[b] < 0 ? -1.0 : 2.0 * n[b] - 1) - s[b];
+                                    const double w =
+                                        hat(s[0] - xf[0]) * hat(s[1] - xf[1]) * hat(s[2] - xf[2]);
                                     if (w <= 0) continue;
                                     double v = particles.velocity[p][a];
                                     if (apic) {
@@ -52,7 +54,8 @@ void particlesToGrid(const GridGeometry& g, const Particles& particles, const Pa
                                         // component a, M the reflection), r = x_f − x_image.
                                         const openvdb::Mat3s& C = particles.affine[p];
                                         for (int e = 0; e < 3; ++e)
-                                            v += C(a, e) * (flip[e] ? -1 : 1) * (xf[e] - s[e]) * g.dx();
+                                            v += C(a, e) * (flip[e] ? -1 : 1) * (xf[e] - s[e]) *
+                                                 g.dx();
                                     }
                                     sumW += w;
                                     sumWU += w * sign * v;
@@ -67,8 +70,7 @@ void particlesToGrid(const GridGeometry& g, const Particles& particles, const Pa
 }
 
 void gridToParticles(const GridGeometry& g, const MacVelocity& uNew, const MacVelocity& uOld,
-                     WallGhost walls, Transfer transfer, double flipRatio,
-                     Particles& particles) {
+                     WallGhost walls, Transfer transfer, double flipRatio, Particles& particles) {
     const double invDx = 1.0 / g.dx();
     const bool apic = transfer == Transfer::Apic;
     tbb::parallel_for(tbb::blocked_range<size_t>(0, particles.size(), 1024), [&](const auto& r) {

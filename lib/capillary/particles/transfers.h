@@ -31,7 +31,6 @@ void particlesToGrid(const GridGeometry& g, const Particles& particles, const Pa
 
 // `walls`: how the velocity continues past the domain walls (grid/mac_velocity.h).
 void gridToParticles(const GridGeometry& g, const MacVelocity& uNew, const MacVelocity& uOld,
-                     WallGhost walls, Transfer transfer, double flipRatio,
-                     Particles& particles);
+                     WallGhost walls, Transfer transfer, double flipRatio, Particles& particles);
 
 }  // namespace capillary

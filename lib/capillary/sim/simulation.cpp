@@ -47,10 +47,10 @@ Simulation::Simulation(const Scene& scene, std::optional<Particles> initial)
     if (initial)
         particles_ = std::move(*initial);
     else
-        seedBodies(geometry_, scene.fluid.bodies, solids_, scene.solver.particlesPerCell,
-                   seedingInset(sdfParams_.radiusVoxels, scene.solver.particlesPerCell,
-                                geometry_.dx()),
-                   particles_);
+        seedBodies(
+            geometry_, scene.fluid.bodies, solids_, scene.solver.particlesPerCell,
+            seedingInset(sdfParams_.radiusVoxels, scene.solver.particlesPerCell, geometry_.dx()),
+            particles_);
 
     // Initial divergence-free velocity for the first advection: the bodies' velocities
     // transferred to the grid and projected (without gravity). The projection's result
@@ -87,6 +87,8 @@ SubstepStats Simulation::substep(const TimeStep& ts) {
     SubstepStats stats;
     const double dt = ts.dt;
     StageTimes& t = stats.seconds;
+    // The stages, one a line, in DESIGN's order.
+    // clang-format off
     { ScopedStage s(t, Stage::ColliderUpdate);      updateColliders(dt); }
     { ScopedStage s(t, Stage::AdvectParticles);     advectParticles(dt); }
     { ScopedStage s(t, Stage::FluidSdf);            buildFluidSdf(); }
@@ -97,6 +99,7 @@ SubstepStats Simulation::substep(const TimeStep& ts) {
     { ScopedStage s(t, Stage::Pressure);            solvePressure(dt, stats); }
     { ScopedStage s(t, Stage::ExtrapolateVelocity); extrapolateVelocity(); }
     { ScopedStage s(t, Stage::GridToParticles);     gridToParticles(dt, stats); }
+    // clang-format on
 
     time_ += dt;
     lastDt_ = dt;
@@ -134,7 +137,8 @@ void Simulation::advectParticles(double dt) {
 void Simulation::buildFluidSdf() {
     const bool wets = solids_.hasContactAngles();
     phi_ = capillary::buildFluidSdf(geometry_, particles_, sdfParams_, wets ? &solids_ : nullptr,
-                                    wets ? phi_.get() : nullptr, wets ? kappaAcrossWalls_.get() : nullptr);
+                                    wets ? phi_.get() : nullptr,
+                                    wets ? kappaAcrossWalls_.get() : nullptr);
 }
 
 // 4. φf continued into the solids at their contact angles (skipped when none has one).
@@ -168,15 +172,15 @@ void Simulation::computeCurvature() {
 // then gravity on every face.
 void Simulation::particlesToGrid(double dt) {
     u_ = MacVelocity::create(geometry_, *band_);
-    capillary::particlesToGrid(geometry_, particles_, *bins_, wallGhost(), scene_.solver.transfer, u_,
-                               mass_);
+    capillary::particlesToGrid(geometry_, particles_, *bins_, wallGhost(), scene_.solver.transfer,
+                               u_, mass_);
     fillEmptyFaces(geometry_, mass_, bandLayers_ + 1, u_);
     uOld_ = u_.deepCopy();
     for (int a = 0; a < 3; ++a) {
         const float dv = float(scene_.gravity[size_t(a)] * dt);
         if (dv == 0.f) continue;
         openvdb::tree::LeafManager<openvdb::FloatTree> leaves(u_.comp[a]->tree());
-        leaves.foreach([dv](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
+        leaves.foreach ([dv](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
             for (auto it = leaf.beginValueOn(); it; ++it) it.setValue(it.getValue() + dv);
         });
     }
@@ -237,8 +241,8 @@ PressureInputs Simulation::pressureInputs(double dt) const {
 // 9. Velocity into the air band and the solids.
 void Simulation::extrapolateVelocity() {
     const bool noSlip = scene_.fluid.viscosity > 0;
-    capillary::extrapolateVelocity(geometry_, solids_, weights_, *cells_, bandLayers_ + 1,
-                                   noSlip, u_);
+    capillary::extrapolateVelocity(geometry_, solids_, weights_, *cells_, bandLayers_ + 1, noSlip,
+                                   u_);
 }
 
 // 10. Grid→particle transfer, then reseeding, then the emitters' liquid over
@@ -252,7 +256,8 @@ void Simulation::gridToParticles(double dt, SubstepStats& stats) {
     // (capped half a voxel inside the SDF's narrow band, beyond which φf reads −band).
     const double reseedDepth =
         std::min(scene_.solver.particleRadius + scene_.solver.particleSearchRadius,
-                 sdfParams_.halfWidth - 0.5) * geometry_.dx();
+                 sdfParams_.halfWidth - 0.5) *
+        geometry_.dx();
     const ReseedCounts rc = reseedParticles(
         geometry_, *bins_, *phi_, *band_, u_, wallGhost(), solids_, scene_.solver.transfer,
         scene_.solver.particlesPerCell, scene_.solver.minParticlesPerCell,
@@ -260,12 +265,14 @@ void Simulation::gridToParticles(double dt, SubstepStats& stats) {
     stats.reseedAdded = rc.added;
     stats.reseedRelocated = rc.relocated;
     if (!emitters_.empty())
-        stats.emitted = emitters_.emit(time_, time_ + dt, solids_, uint64_t(step_), particles_).added;
+        stats.emitted =
+            emitters_.emit(time_, time_ + dt, solids_, uint64_t(step_), particles_).added;
 }
 
 WallGhost Simulation::wallGhost() const {
-    return scene_.fluid.viscosity > 0 && scene_.domain.walls == WallSlip::NoSlip ? WallGhost::NoSlip
-                                                                                : WallGhost::FreeSlip;
+    return scene_.fluid.viscosity > 0 && scene_.domain.walls == WallSlip::NoSlip
+               ? WallGhost::NoSlip
+               : WallGhost::FreeSlip;
 }
 
 void Simulation::buildBand() {
@@ -302,7 +309,8 @@ openvdb::MaskGrid::Ptr Simulation::bodiesRegion() const {
         const Shape& s = b.shape;
         openvdb::Vec3d lo = toVec(s.min), hi = toVec(s.max);
         if (s.kind == ShapeKind::Sphere)
-            lo = toVec(s.center) - openvdb::Vec3d(s.radius), hi = toVec(s.center) + openvdb::Vec3d(s.radius);
+            lo = toVec(s.center) - openvdb::Vec3d(s.radius),
+            hi = toVec(s.center) + openvdb::Vec3d(s.radius);
         openvdb::Coord a = geometry_.cellOf(lo), c = geometry_.cellOf(hi);
         a = openvdb::Coord::maxComponent(a, openvdb::Coord(0));
         c = openvdb::Coord::minComponent(c, n.offsetBy(-1));
@@ -314,7 +322,8 @@ openvdb::MaskGrid::Ptr Simulation::bodiesRegion() const {
         if (emitters_.cellBounds(i, &a, &c))
             region->tree().denseFill(openvdb::CoordBBox(a, c), true, true);
     }
-    openvdb::tools::dilateActiveValues(region->tree(), bandLayers_, openvdb::tools::NN_FACE_EDGE_VERTEX,
+    openvdb::tools::dilateActiveValues(region->tree(), bandLayers_,
+                                       openvdb::tools::NN_FACE_EDGE_VERTEX,
                                        openvdb::tools::EXPAND_TILES);
     return region;
 }
@@ -326,7 +335,8 @@ double Simulation::liquidVolume() const { return volumes().liquid; }
 Simulation::Volumes Simulation::volumes() const {
     if (!phi_ || !band_) return {};
     const double dx = geometry_.dx();
-    const double inset = seedingInset(scene_.solver.particleRadius, scene_.solver.particlesPerCell, dx);
+    const double inset =
+        seedingInset(scene_.solver.particleRadius, scene_.solver.particlesPerCell, dx);
     double cells = 0, liquidCells = 0;
     auto acc = phi_->getConstAccessor();
     const bool mirrored = solids_.hasContactAngles();  // φf continues into those solids

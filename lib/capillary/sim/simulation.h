@@ -32,15 +32,15 @@ struct SubstepStats {
     StepLimit limit = StepLimit::Cfl;
     size_t particles = 0;
     int64_t fluidCells = 0;
-    double volume = 0;          // m³, inside φf (see Simulation::fluidVolume)
-    double liquidVolume = 0;    // m³, the particles' region (Simulation::liquidVolume)
-    double kineticEnergy = 0;   // J, Σ ½ m_p |v_p|²
-    double maxSpeed = 0;        // m/s over particles
+    double volume = 0;         // m³, inside φf (see Simulation::fluidVolume)
+    double liquidVolume = 0;   // m³, the particles' region (Simulation::liquidVolume)
+    double kineticEnergy = 0;  // J, Σ ½ m_p |v_p|²
+    double maxSpeed = 0;       // m/s over particles
     int pressureIterations = 0;
     double pressureResidual = 0;
-    int viscosityIterations = 0;  // 0 when the scene has no viscosity
+    int viscosityIterations = 0;                  // 0 when the scene has no viscosity
     size_t reseedAdded = 0, reseedRelocated = 0;  // reseeding (particles/seeding.h)
-    size_t emitted = 0;         // particles added by fluid.emitters (particles/emitters.h)
+    size_t emitted = 0;  // particles added by fluid.emitters (particles/emitters.h)
     StageTimes seconds;
 };
 
@@ -95,11 +95,13 @@ public:
     // loses); this is the liquid's volume (the seeded body minus that layer at t = 0).
     double liquidVolume() const;
     double maxParticleSpeed() const;
-    double kineticEnergy() const;     // Σ ½ (ρ dx³ / particles_per_cell) |v|²
+    double kineticEnergy() const;  // Σ ½ (ρ dx³ / particles_per_cell) |v|²
 
 private:
     // Both volumes above (m³) in one pass over the band.
-    struct Volumes { double levelSet = 0, liquid = 0; };
+    struct Volumes {
+        double levelSet = 0, liquid = 0;
+    };
     Volumes volumes() const;
     // The stages, in order.
     void updateColliders(double dt);

@@ -31,10 +31,14 @@ enum class StepLimit { Cfl, Capillary, Frame, MaxSubsteps };
 
 inline const char* stepLimitName(StepLimit l) {
     switch (l) {
-        case StepLimit::Cfl: return "cfl";
-        case StepLimit::Capillary: return "capillary";
-        case StepLimit::Frame: return "frame";
-        case StepLimit::MaxSubsteps: return "max_substeps";
+        case StepLimit::Cfl:
+            return "cfl";
+        case StepLimit::Capillary:
+            return "capillary";
+        case StepLimit::Frame:
+            return "frame";
+        case StepLimit::MaxSubsteps:
+            return "max_substeps";
     }
     return "?";
 }
@@ -70,8 +74,10 @@ inline TimeStep chooseTimeStep(const StepLimits& l, double timeToFrame) {
     if (cap < ts.dt) ts = {cap, StepLimit::Capillary};
     const double floorDt = l.frameLength / l.maxSubsteps;
     if (ts.dt < floorDt) ts = {floorDt, StepLimit::MaxSubsteps};
-    if (ts.dt >= timeToFrame) ts = {timeToFrame, StepLimit::Frame};
-    else if (ts.dt > 0.5 * timeToFrame) ts = {0.5 * timeToFrame, StepLimit::Frame};
+    if (ts.dt >= timeToFrame)
+        ts = {timeToFrame, StepLimit::Frame};
+    else if (ts.dt > 0.5 * timeToFrame)
+        ts = {0.5 * timeToFrame, StepLimit::Frame};
     return ts;
 }
 

@@ -24,7 +24,7 @@ openvdb::Int32Grid::Ptr validFaces(const GridGeometry& g, int a, const FloatGrid
     auto valid = openvdb::Int32Grid::create(0);
     valid->tree().topologyUnion(u.tree());
     openvdb::tree::LeafManager<openvdb::Int32Tree> leaves(valid->tree());
-    leaves.foreach([&](openvdb::Int32Tree::LeafNodeType& leaf, size_t) {
+    leaves.foreach ([&](openvdb::Int32Tree::LeafNodeType& leaf, size_t) {
         auto wAcc = w.getConstAccessor();
         FluidCellIndex::Reader rows = cells.reader();
         for (auto it = leaf.beginValueOn(); it; ++it) {
@@ -49,7 +49,7 @@ size_t extendOneLayer(const GridGeometry& g, int a, FloatGrid& u, openvdb::Int32
     const openvdb::Int32Grid::Ptr validOld = valid.deepCopy();
     std::atomic<size_t> filled{0};
     openvdb::tree::LeafManager<openvdb::FloatTree> leaves(u.tree());
-    leaves.foreach([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
+    leaves.foreach ([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
         auto uAcc = uOld->getConstAccessor();
         auto vAcc = validOld->getConstAccessor();
         auto vOut = valid.getAccessor();  // distinct voxels per leaf: no write conflicts
@@ -90,7 +90,7 @@ void extendComponent(const GridGeometry& g, int a, FloatGrid& u, openvdb::Int32G
     for (int layer = 0; layer < layers; ++layer)
         if (extendOneLayer(g, a, u, valid, /*linear=*/layer == 0) == 0) break;
     openvdb::tree::LeafManager<openvdb::FloatTree> leaves(u.tree());
-    leaves.foreach([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
+    leaves.foreach ([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
         auto vAcc = valid.getConstAccessor();
         for (auto it = leaf.beginValueOn(); it; ++it)
             if (!vAcc.getValue(it.getCoord())) it.setValue(0.f);
@@ -104,9 +104,10 @@ void fillEmptyFaces(const GridGeometry& g, const MacVelocity& mass, int layers, 
         auto valid = openvdb::Int32Grid::create(0);
         valid->tree().topologyUnion(u.comp[a]->tree());
         openvdb::tree::LeafManager<openvdb::Int32Tree> leaves(valid->tree());
-        leaves.foreach([&](openvdb::Int32Tree::LeafNodeType& leaf, size_t) {
+        leaves.foreach ([&](openvdb::Int32Tree::LeafNodeType& leaf, size_t) {
             auto m = mass.comp[a]->getConstAccessor();
-            for (auto it = leaf.beginValueOn(); it; ++it) it.setValue(m.getValue(it.getCoord()) > 0);
+            for (auto it = leaf.beginValueOn(); it; ++it)
+                it.setValue(m.getValue(it.getCoord()) > 0);
         });
         extendComponent(g, a, *u.comp[a], *valid, layers);
     }
@@ -114,8 +115,7 @@ void fillEmptyFaces(const GridGeometry& g, const MacVelocity& mass, int layers, 
 
 void extrapolateVelocity(const GridGeometry& g, const SolidSet& solids,
                          const std::array<FloatGrid::Ptr, 3>& faceWeights,
-                         const FluidCellIndex& cells, int layers, bool noSlip,
-                         MacVelocity& u) {
+                         const FluidCellIndex& cells, int layers, bool noSlip, MacVelocity& u) {
     for (int a = 0; a < 3; ++a) {
         auto valid = validFaces(g, a, *faceWeights[a], cells, *u.comp[a]);
         extendComponent(g, a, *u.comp[a], *valid, layers);
@@ -125,7 +125,7 @@ void extrapolateVelocity(const GridGeometry& g, const SolidSet& solids,
     const MacVelocity uExt = u.deepCopy();
     for (int a = 0; a < 3; ++a) {
         openvdb::tree::LeafManager<openvdb::FloatTree> leaves(u.comp[a]->tree());
-        leaves.foreach([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
+        leaves.foreach ([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
             auto w = faceWeights[a]->getConstAccessor();
             MacSampler sampler(uExt, g, WallGhost::FreeSlip);  // free-slip images only
             for (auto it = leaf.beginValueOn(); it; ++it) {

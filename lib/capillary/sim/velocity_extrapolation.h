@@ -53,7 +53,6 @@ void fillEmptyFaces(const GridGeometry& g, const MacVelocity& mass, int layers, 
 
 void extrapolateVelocity(const GridGeometry& g, const SolidSet& solids,
                          const std::array<openvdb::FloatGrid::Ptr, 3>& faceWeights,
-                         const FluidCellIndex& cells, int layers, bool noSlip,
-                         MacVelocity& u);
+                         const FluidCellIndex& cells, int layers, bool noSlip, MacVelocity& u);
 
 }  // namespace capillary

@@ -34,8 +34,8 @@ private:
 
 // Sub-cube o (bits: +¼ along x, y, z when set, −¼ otherwise) of voxel c.
 openvdb::Vec3d subCubeCentre(const openvdb::Coord& c, int o) {
-    return c.asVec3d() + openvdb::Vec3d(o & 1 ? 0.25 : -0.25, o & 2 ? 0.25 : -0.25,
-                                        o & 4 ? 0.25 : -0.25);
+    return c.asVec3d() +
+           openvdb::Vec3d(o & 1 ? 0.25 : -0.25, o & 2 ? 0.25 : -0.25, o & 4 ? 0.25 : -0.25);
 }
 
 openvdb::FloatGrid::Ptr emptyOn(const GridGeometry& g, const openvdb::MaskGrid& region) {
@@ -68,20 +68,22 @@ ControlVolumeFractions ControlVolumeFractions::compute(const GridGeometry& g,
     for (auto& grid : sub) grid = emptyOn(g, reach);
     {
         openvdb::tree::LeafManager<openvdb::FloatTree> leaves(sub[0]->tree());
-        leaves.foreach([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
+        leaves.foreach ([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
             const SubCubeFraction fraction(g, phi, solids);
             std::array<openvdb::FloatTree::LeafNodeType*, 8> l;
-            for (int o = 0; o < 8; ++o) l[size_t(o)] = sub[size_t(o)]->tree().probeLeaf(leaf.origin());
+            for (int o = 0; o < 8; ++o)
+                l[size_t(o)] = sub[size_t(o)]->tree().probeLeaf(leaf.origin());
             for (auto it = leaf.beginValueOn(); it; ++it)
                 for (int o = 0; o < 8; ++o)
-                    l[size_t(o)]->setValueOnly(it.pos(), float(fraction(subCubeCentre(it.getCoord(), o))));
+                    l[size_t(o)]->setValueOnly(it.pos(),
+                                               float(fraction(subCubeCentre(it.getCoord(), o))));
         });
     }
     // A control volume centred at c + δ, δ_a ∈ {0, −½}: along an axis with δ_a = 0 its
     // sub-cubes are voxel c's two (−¼, +¼); with δ_a = −½ they are the +¼ one of c − e_a
     // and the −¼ one of c.
     openvdb::tree::LeafManager<openvdb::FloatTree> leaves(v.cell->tree());
-    leaves.foreach([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
+    leaves.foreach ([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
         std::vector<openvdb::FloatGrid::ConstAccessor> acc;
         for (const auto& grid : sub) acc.push_back(grid->getConstAccessor());
         auto fraction = [&](const openvdb::Coord& c, int halfDown) {  // bit a: δ_a = −½

@@ -21,9 +21,9 @@
 namespace capillary {
 
 struct SolveOptions {
-    std::string prefix;   // "pressure_" or "viscosity_"
+    std::string prefix;  // "pressure_" or "viscosity_"
     double rtol = 1e-8;
-    double atol = 0;      // absolute residual floor (units of the right-hand side)
+    double atol = 0;  // absolute residual floor (units of the right-hand side)
     int maxIterations = 1000;
     std::string defaultPc = "hypre";  // -<prefix>pc_type unless the user gave one
 };
@@ -31,7 +31,7 @@ struct SolveOptions {
 struct SolveResult {
     bool success = false;
     int iterations = 0;
-    double residual = 0;       // final (preconditioned or unpreconditioned, per KSP norm)
+    double residual = 0;  // final (preconditioned or unpreconditioned, per KSP norm)
     double rhsNorm = 0;
     double setupSeconds = 0;
     double solveSeconds = 0;

@@ -22,8 +22,10 @@ SplitArguments splitPetscArguments(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         const bool petscStyle = a.size() > 1 && a[0] == '-' && std::isalpha(a[1]) && a != "-h";
-        if (!split.petsc.empty() || petscStyle) split.petsc.push_back(a);
-        else split.driver.push_back(a);
+        if (!split.petsc.empty() || petscStyle)
+            split.petsc.push_back(a);
+        else
+            split.driver.push_back(a);
     }
     return split;
 }

@@ -20,7 +20,9 @@ namespace {
 // interface pressure p_Γ = σκ_Γ there (see the header). One per thread: it holds accessors.
 class FreeSurface {
 public:
-    struct Face { double theta, pressure; };
+    struct Face {
+        double theta, pressure;
+    };
 
     explicit FreeSurface(const PressureInputs& in)
         : phi_(in.phi->getConstAccessor()), sigma_(in.curvature ? in.surfaceTension : 0.0) {
@@ -62,8 +64,8 @@ struct Row {
 Row assembleRow(const PressureInputs& in, const FluidCellIndex::Reader& rows,
                 const std::array<openvdb::FloatGrid::ConstAccessor, 3>& w,
                 const std::array<openvdb::FloatGrid::ConstAccessor, 3>& u,
-                const openvdb::FloatGrid::ConstAccessor* targetDiv,
-                const FreeSurface& surface, const openvdb::Coord& c, int64_t row) {
+                const openvdb::FloatGrid::ConstAccessor* targetDiv, const FreeSurface& surface,
+                const openvdb::Coord& c, int64_t row) {
     const GridGeometry& g = *in.geometry;
     const double scale = in.density * g.dx() / in.dt;
     Row r;
@@ -118,12 +120,12 @@ PressureResult projectPressure(const PressureInputs& in, MacVelocity& u) {
     openvdb::tree::LeafManager<const openvdb::Int32Tree> leaves(cells.rows().tree());
     tbb::parallel_for(leaves.leafRange(), [&](const auto& range) {
         FluidCellIndex::Reader rows = cells.reader();
-        std::array<openvdb::FloatGrid::ConstAccessor, 3> w{(*in.faceWeights)[0]->getConstAccessor(),
-                                                          (*in.faceWeights)[1]->getConstAccessor(),
-                                                          (*in.faceWeights)[2]->getConstAccessor()};
-        std::array<openvdb::FloatGrid::ConstAccessor, 3> uAcc{
-            u.comp[0]->getConstAccessor(), u.comp[1]->getConstAccessor(),
-            u.comp[2]->getConstAccessor()};
+        std::array<openvdb::FloatGrid::ConstAccessor, 3> w{
+            (*in.faceWeights)[0]->getConstAccessor(), (*in.faceWeights)[1]->getConstAccessor(),
+            (*in.faceWeights)[2]->getConstAccessor()};
+        std::array<openvdb::FloatGrid::ConstAccessor, 3> uAcc{u.comp[0]->getConstAccessor(),
+                                                              u.comp[1]->getConstAccessor(),
+                                                              u.comp[2]->getConstAccessor()};
         std::optional<openvdb::FloatGrid::ConstAccessor> target;
         if (in.targetDivergence) target.emplace(in.targetDivergence->getConstAccessor());
         const FreeSurface surface(in);
@@ -131,8 +133,8 @@ PressureResult projectPressure(const PressureInputs& in, MacVelocity& u) {
             for (auto it = leaf->cbeginValueOn(); it; ++it) {
                 const int row = it.getValue();
                 if (row < rStart || row >= rEnd) continue;
-                local[size_t(row - rStart)] = assembleRow(in, rows, w, uAcc, target ? &*target : nullptr,
-                                                            surface, it.getCoord(), row);
+                local[size_t(row - rStart)] = assembleRow(
+                    in, rows, w, uAcc, target ? &*target : nullptr, surface, it.getCoord(), row);
             }
     });
 
@@ -154,12 +156,14 @@ PressureResult projectPressure(const PressureInputs& in, MacVelocity& u) {
     result.pressure->tree().topologyUnion(cells.rows().tree());
     {
         openvdb::tree::LeafManager<openvdb::FloatTree> pl(result.pressure->tree());
-        pl.foreach([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
+        pl.foreach ([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
             FluidCellIndex::Reader rows = cells.reader();
             for (auto it = leaf.beginValueOn(); it; ++it) {
                 const int row = rows.row(it.getCoord());
-                if (row >= 0) it.setValue(float(p[row]));
-                else leaf.setValueOff(it.pos(), 0.f);
+                if (row >= 0)
+                    it.setValue(float(p[row]));
+                else
+                    leaf.setValueOff(it.pos(), 0.f);
             }
         });
     }
@@ -168,7 +172,7 @@ PressureResult projectPressure(const PressureInputs& in, MacVelocity& u) {
     const double k = in.dt / (in.density * g.dx());
     for (int a = 0; a < 3; ++a) {
         openvdb::tree::LeafManager<openvdb::FloatTree> ul(u.comp[a]->tree());
-        ul.foreach([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
+        ul.foreach ([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
             FluidCellIndex::Reader rows = cells.reader();
             auto w = (*in.faceWeights)[a]->getConstAccessor();
             const FreeSurface surface(in);
@@ -180,7 +184,8 @@ PressureResult projectPressure(const PressureInputs& in, MacVelocity& u) {
                 const int rl = rows.row(lo), rh = rows.row(hi);
                 if (rl < 0 && rh < 0) continue;
                 double grad;
-                if (rl >= 0 && rh >= 0) grad = p[rh] - p[rl];
+                if (rl >= 0 && rh >= 0)
+                    grad = p[rh] - p[rl];
                 else if (rl >= 0) {
                     const FreeSurface::Face f = surface.face(lo, hi);
                     grad = (f.pressure - p[rl]) / f.theta;
@@ -201,10 +206,11 @@ double maxFluidDivergence(const PressureInputs& in, const MacVelocity& u) {
     double maxDiv = 0;
     FluidCellIndex::Reader rows = in.cells->reader();
     std::array<openvdb::FloatGrid::ConstAccessor, 3> w{(*in.faceWeights)[0]->getConstAccessor(),
-                                                      (*in.faceWeights)[1]->getConstAccessor(),
-                                                      (*in.faceWeights)[2]->getConstAccessor()};
-    std::array<openvdb::FloatGrid::ConstAccessor, 3> uAcc{
-        u.comp[0]->getConstAccessor(), u.comp[1]->getConstAccessor(), u.comp[2]->getConstAccessor()};
+                                                       (*in.faceWeights)[1]->getConstAccessor(),
+                                                       (*in.faceWeights)[2]->getConstAccessor()};
+    std::array<openvdb::FloatGrid::ConstAccessor, 3> uAcc{u.comp[0]->getConstAccessor(),
+                                                          u.comp[1]->getConstAccessor(),
+                                                          u.comp[2]->getConstAccessor()};
     for (auto it = in.cells->rows().cbeginValueOn(); it; ++it) {
         if (it.getValue() < 0) continue;
         const openvdb::Coord c = it.getCoord();

@@ -40,7 +40,7 @@ namespace capillary {
 
 struct PressureInputs {
     const GridGeometry* geometry = nullptr;
-    const openvdb::FloatGrid* phi = nullptr;                  // fluid SDF φf
+    const openvdb::FloatGrid* phi = nullptr;  // fluid SDF φf
     const std::array<openvdb::FloatGrid::Ptr, 3>* faceWeights = nullptr;
     const SolidSet* solids = nullptr;
     const FluidCellIndex* cells = nullptr;
@@ -57,7 +57,7 @@ struct PressureInputs {
 struct PressureResult {
     SolveResult solve;
     int64_t rows = 0;
-    openvdb::FloatGrid::Ptr pressure;   // p at fluid cells (Pa), background 0
+    openvdb::FloatGrid::Ptr pressure;  // p at fluid cells (Pa), background 0
 };
 
 // θ_f for a fluid cell with value phiFluid < 0 and an air neighbour phiAir >= 0.

@@ -14,9 +14,9 @@ namespace capillary {
 
 namespace {
 
-constexpr double kThetaMin = 0.1;     // see the header: no-slip ghost clamp
-constexpr double kMassFloor = 1e-3;   // see the header: V_min of air faces in a stencil
-constexpr double kJacobiUpTo = 100;   // see the header: the default PC by stiffness
+constexpr double kThetaMin = 0.1;    // see the header: no-slip ghost clamp
+constexpr double kMassFloor = 1e-3;  // see the header: V_min of air faces in a stencil
+constexpr double kJacobiUpTo = 100;  // see the header: the default PC by stiffness
 
 using openvdb::Coord;
 using openvdb::Vec3d;
@@ -60,12 +60,17 @@ class Assembler {
 public:
     Assembler(const ViscosityInputs& in, const ControlVolumeFractions& V,
               const std::array<openvdb::Int32Grid::Ptr, 3>& rows, const MacVelocity& u)
-        : in_(in), g_(*in.geometry),
+        : in_(in),
+          g_(*in.geometry),
           cell_(V.cell->getConstAccessor()),
-          face_{V.face[0]->getConstAccessor(), V.face[1]->getConstAccessor(), V.face[2]->getConstAccessor()},
-          edge_{V.edge[0]->getConstAccessor(), V.edge[1]->getConstAccessor(), V.edge[2]->getConstAccessor()},
-          rows_{rows[0]->getConstAccessor(), rows[1]->getConstAccessor(), rows[2]->getConstAccessor()},
-          u_{u.comp[0]->getConstAccessor(), u.comp[1]->getConstAccessor(), u.comp[2]->getConstAccessor()} {}
+          face_{V.face[0]->getConstAccessor(), V.face[1]->getConstAccessor(),
+                V.face[2]->getConstAccessor()},
+          edge_{V.edge[0]->getConstAccessor(), V.edge[1]->getConstAccessor(),
+                V.edge[2]->getConstAccessor()},
+          rows_{rows[0]->getConstAccessor(), rows[1]->getConstAccessor(),
+                rows[2]->getConstAccessor()},
+          u_{u.comp[0]->getConstAccessor(), u.comp[1]->getConstAccessor(),
+             u.comp[2]->getConstAccessor()} {}
 
     int row(int comp, const Coord& c) const { return rows_[size_t(comp)].getValue(c); }
     double velocity(int comp, const Coord& c) const { return u_[size_t(comp)].getValue(c); }
@@ -241,7 +246,10 @@ struct Row {
 
     void add(PetscInt col, double v) {
         for (int i = 0; i < n; ++i)
-            if (cols[i] == col) { vals[i] += v; return; }
+            if (cols[i] == col) {
+                vals[i] += v;
+                return;
+            }
         cols[n] = col;
         vals[n++] = v;
     }
@@ -286,7 +294,8 @@ ViscosityResult solveViscosity(const ViscosityInputs& in, MacVelocity& u) {
     const GridGeometry& g = *in.geometry;
     ViscosityResult result;
     const openvdb::MaskGrid::Ptr region = viscousRegion(g, *in.phi, *in.band);
-    const ControlVolumeFractions V = ControlVolumeFractions::compute(g, *in.phi, *in.solids, *region);
+    const ControlVolumeFractions V =
+        ControlVolumeFractions::compute(g, *in.phi, *in.solids, *region);
     int64_t count = 0;
     const std::array<openvdb::Int32Grid::Ptr, 3> rows = numberUnknowns(in, V, *region, u, count);
     result.rows = count;
@@ -309,8 +318,8 @@ ViscosityResult solveViscosity(const ViscosityInputs& in, MacVelocity& u) {
     for (const Row& r : local) sys.setRow(r.row, r.n, r.cols, r.vals, r.rhs);
     sys.assemble();
     SolveOptions solve = in.solve;
-    const double r = in.viscosity * in.solids->maxRoughnessMultiplier() * in.dt /
-                     (in.density * g.dx() * g.dx());
+    const double r =
+        in.viscosity * in.solids->maxRoughnessMultiplier() * in.dt / (in.density * g.dx() * g.dx());
     solve.defaultPc = r <= kJacobiUpTo ? "jacobi" : "hypre";
     result.solve = solveSpd(sys.A(), sys.b(), sys.x(), solve);
     const PetscScalar* x = sys.gatherSolution();
@@ -318,7 +327,7 @@ ViscosityResult solveViscosity(const ViscosityInputs& in, MacVelocity& u) {
     // The unknowns take the solution; collider faces the collider's velocity (no-slip).
     for (int a = 0; a < 3; ++a) {
         openvdb::tree::LeafManager<openvdb::FloatTree> ul(u.comp[size_t(a)]->tree());
-        ul.foreach([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
+        ul.foreach ([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
             auto rowAcc = rows[size_t(a)]->getConstAccessor();
             auto regionAcc = region->getConstAccessor();
             for (auto it = leaf.beginValueOn(); it; ++it) {

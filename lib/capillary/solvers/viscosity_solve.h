@@ -63,13 +63,13 @@ namespace capillary {
 
 struct ViscosityInputs {
     const GridGeometry* geometry = nullptr;
-    const openvdb::FloatGrid* phi = nullptr;       // fluid SDF φf
+    const openvdb::FloatGrid* phi = nullptr;  // fluid SDF φf
     const SolidSet* solids = nullptr;
-    const openvdb::MaskGrid* band = nullptr;       // where u has values
-    double density = 1000;                         // kg/m³
-    double viscosity = 0;                          // μ (Pa·s) before roughness
+    const openvdb::MaskGrid* band = nullptr;  // where u has values
+    double density = 1000;                    // kg/m³
+    double viscosity = 0;                     // μ (Pa·s) before roughness
     double dt = 0;
-    WallSlip walls = WallSlip::NoSlip;             // the domain walls' condition
+    WallSlip walls = WallSlip::NoSlip;       // the domain walls' condition
     SolveOptions solve{"viscosity_", 1e-6};  // defaultPc chosen by stiffness (above)
 };
 
