@@ -4,6 +4,7 @@
   scripts/verify.py --quick                      every case, small and short (CI, minutes)
   scripts/verify.py --full                       every case at every resolution (hours)
   scripts/verify.py --full sessile-drop --cells 8 16 --variant theta30
+  scripts/verify.py --full stability-map --factor baseline σ        a map's rows
   scripts/verify.py --render                     docs/validation.md + README summary from results/
   scripts/verify.py --render --check             exit 1 when those files differ from results/
   scripts/verify.py --recheck                    re-judge stored runs by the current case.json
@@ -64,6 +65,7 @@ def main():
     ap.add_argument("cases", nargs="*", metavar="CASE")
     ap.add_argument("--cells", nargs="+", type=float, help="resolutions (cells per the case's length)")
     ap.add_argument("--variant", nargs="+", help="variants (default: the mode's)")
+    ap.add_argument("--factor", nargs="+", help="only the sweep points of these factors (a map's rows)")
     ap.add_argument("--render", action="store_true", help="only render the docs from results/")
     ap.add_argument("--check", action="store_true", help="with --render: fail if the docs are stale")
     ap.add_argument("--recheck", action="store_true",
@@ -107,6 +109,8 @@ def main():
     for name in args.cases or known:
         try:
             runs = V.plan(name, args.mode, args.cells, args.variant)
+            if args.factor:
+                runs = [r for r in runs if r.factor in args.factor]
         except KeyError as e:
             ap.error(f"case {name}: {e}")
         for run in runs:
