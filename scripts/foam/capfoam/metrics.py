@@ -33,7 +33,10 @@ The interface becomes a profile r(h).
    OpenFOAM's inlet; for a closed reservoir the level of zero hydrostatic pressure,
    reservoir_level)
        h_mean = sum_{cells in column, y > y0} f_i V_i / A      (A the column's cross-section);
-   Jurin's law predicts h_mean exactly in 2-D.  Meniscus heights are above y0 too.
+   Jurin's law predicts h_mean exactly in 2-D.  Meniscus heights are above y0 too; the
+   mean_surface_height is the interface's mean height over the column (its points
+   binned a cell wide in x), the same mean read from the surface, which a column whose
+   width is not whole cells reads without the cut cells at the plate.
 7. Meniscus in a slot without gravity: the interface points of the half slot
    0 <= x <= w/2 (x = 0 the symmetry plane) are fitted, in least squares over R with h0
    eliminated, by the arc h(x) = h0 + R - sqrt(R^2 - x^2); Young and Laplace give
@@ -199,7 +202,15 @@ def reservoir_level(snap, g, physics):
     reservoir (capillary's) has it where its hydrostatic pressure extrapolates to zero,
     y0 = <y + p / (rho g)> over the liquid cells (f > 0.999) in geometry's
     "reservoir_probe" box [min, max] — its far-field flat level, whatever its menisci.
-    None where there is no probe."""
+    With geometry's "reservoir_surface_x" [x0, x1] instead, y0 is the mean height of the
+    interface points over that x range: the reservoir's free surface where it is flat
+    (far from the plates), read geometrically as the column is.
+    None where there is neither."""
+    if "reservoir_surface_x" in g:
+        x0, x1 = g["reservoir_surface_x"]
+        P = snap.points
+        flat = P[(P[:, 0] >= x0) & (P[:, 0] <= x1)] if P.size else P
+        return float(flat[:, 1].mean()) if flat.size else math.nan
     sel = reservoir_probe_cells(snap, g)
     if sel is None:
         return None
@@ -239,6 +250,13 @@ def rise_metrics(snap, geom, side, physics=None):
         else:
             wall_dist = np.minimum(P[:, 0] - x0, x1 - P[:, 0])
             centre = wall_dist >= (x1 - x0) / 2 - dx
+        # the meniscus's mean height over the column: the interface points binned in x
+        # (a cell wide), each bin's mean height, averaged over the bins; = the mean column
+        # height of Jurin's law when the column is full below its surface, and free of
+        # the cells a plate face cuts (at 5 cells across a slot the half gap is 2.5 cells)
+        bins = np.minimum(((P[:, 0] - x0) / dx).astype(int), max(int(math.ceil((x1 - x0) / dx)) - 1, 0))
+        means = [P[bins == b, 1].mean() for b in np.unique(bins)]
+        out["mean_surface_height"] = float(np.mean(means) - y0)
         out["meniscus_centre_height"] = float(P[centre, 1].mean() - y0) if centre.any() else math.nan
         at_wall = wall_dist <= 0.5 * dx
         out["contact_line_height"] = float(P[at_wall, 1].mean() - y0) if at_wall.any() else math.nan

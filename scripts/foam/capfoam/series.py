@@ -85,7 +85,7 @@ def summarise(case, series):
         out["time_within_1pct"] = float(t[stay[0]]) if stay else math.nan
         # a column that still rocks about its height: the time mean over whole periods of
         # its oscillation in the second half, as a drop's
-        keys = [k for k in ("mean_height", "meniscus_centre_height", "contact_line_height", "theta_wall",
+        keys = [k for k in ("mean_height", "mean_surface_height", "meniscus_centre_height", "contact_line_height", "theta_wall",
                             "reservoir_level") if k in series[-1]]
         t0, t1 = whole_periods(t, h)
         late = (t >= t0) & (t <= t1)
