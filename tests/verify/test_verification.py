@@ -68,6 +68,27 @@ class SlotArc(unittest.TestCase):
         self.assertAlmostEqual(metrics.arc_radius(x, h, half) / R, 1.0, delta=1e-3)
 
 
+class RiseSurface(unittest.TestCase):
+    def test_the_column_surface_mean_is_the_arc_mean_above_the_flat_reservoir(self):
+        # a half slot 0.5 mm wide at dx 0.2 mm (2.5 cells): a meniscus arc h(x) = c + R - sqrt(R^2 - x^2)
+        # over 0 <= x <= 0.5 mm, the reservoir flat at y0 = 0.8 mm over 3.5-6 mm
+        from capfoam.readers import Snapshot
+        R, c, y0 = 0.5e-3 / math.cos(math.radians(45)), 1.7e-3, 0.8e-3
+        x = np.linspace(0, 0.5e-3, 501)
+        arc = np.column_stack([x, c + R - np.sqrt(R * R - x * x), np.full_like(x, 2e-4)])
+        flat = np.column_stack([np.linspace(3.5e-3, 6e-3, 200), np.full(200, y0), np.full(200, 2e-4)])
+        snap = Snapshot(time=0.0, points=np.vstack([arc, flat]), centres=np.zeros((1, 3)),
+                        volumes=np.ones(1), fraction=np.zeros(1))
+        geom = {"capillary": {"dx": 2e-4, "column_min": [0, 4e-4, 0], "column_max": [5e-4, 1, 8e-4],
+                              "symmetry_at_column_min_x": True, "reservoir_surface_x": [3.5e-3, 6e-3]}}
+        out = metrics.rise_metrics(snap, geom, "capillary", {})
+        # the bins' means of a uniformly sampled arc: [0, 0.2), [0.2, 0.4), [0.4, 0.5] mm
+        edges = [(0, 0.2e-3), (0.2e-3, 0.4e-3), (0.4e-3, 0.5e-3 + 1e-12)]
+        want = np.mean([arc[(x >= a) & (x < b), 1].mean() for a, b in edges]) - y0
+        self.assertAlmostEqual(out["mean_surface_height"], want, delta=1e-9)
+        self.assertAlmostEqual(out["reservoir_level"], y0, delta=1e-12)
+
+
 class Ridge(unittest.TestCase):
     lc = 1e-3
 
