@@ -10,6 +10,7 @@
 //   capillary-run                                   # built-in default scene into ./out
 //   capillary-run cases/dam-break/scene.yaml --out /tmp/dam --set solver.cfl=0.5
 //   capillary-run scene.yaml -pressure_ksp_monitor -pressure_pc_type gamg -log_view
+//   capillary-run scene.yaml --threads 1            # one TBB thread (default: all cores)
 //   capillary-run --help-scene --format markdown > docs/scene-reference.md
 //
 // PETSc options (anything from the first single-dash option on, e.g. -pressure_…,
@@ -22,8 +23,10 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <openvdb/openvdb.h>
+#include <tbb/global_control.h>
 
 #include <cctype>
+#include <memory>
 
 int main(int argc, char** argv) {
     // 1. Split the command line: ours first, PETSc's from the first single-dash option.
@@ -42,6 +45,7 @@ int main(int argc, char** argv) {
     std::string scenePath, outDir, helpFormat = "text";
     std::vector<std::string> overrides;
     bool quiet = false, helpScene = false;
+    int threads = 0;
     app.add_option("scene", scenePath, "scene YAML file (default: the built-in dam break)");
     app.add_option("--out", outDir, "output folder (default: the scene's output.dir)");
     app.add_option("--set", overrides, "override a scene key: key.path=value (repeatable)")
@@ -51,6 +55,10 @@ int main(int argc, char** argv) {
         "PETSc options (-pressure_ksp_monitor, -pressure_pc_type gamg, -log_view, ...)\n"
         "come after the driver's own arguments and are passed to PETSc.");
     app.add_flag("--quiet", quiet, "no progress on stderr");
+    app.add_option("--threads", threads,
+                   "TBB threads per rank (default 0: every core; results are bit-identical "
+                   "on any count)")
+        ->check(CLI::NonNegativeNumber);
     CLI::Option* helpSceneFlag =
         app.add_flag("--help-scene", helpScene, "list every scene key with unit, default and help");
     app.add_option("--format", helpFormat,
@@ -66,6 +74,11 @@ int main(int argc, char** argv) {
                                                   : capillary::sceneSchemaHelp());
         return 0;
     }
+
+    std::unique_ptr<tbb::global_control> threadLimit;
+    if (threads > 0)
+        threadLimit = std::make_unique<tbb::global_control>(
+            tbb::global_control::max_allowed_parallelism, size_t(threads));
 
     try {
         // 3. PETSc and MPI, then the scene (validated before anything is written).

@@ -7,3 +7,8 @@ add_test(NAME verify_docs_current
 add_test(NAME verify_docs_history_free COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_docs.py -v)
 set_tests_properties(verify_harness verify_docs_current verify_docs_history_free
   PROPERTIES LABELS verify TIMEOUT 120)
+# scripts/bench.py: its arithmetic, and docs/performance.md matching results/bench.json.
+add_test(NAME bench_harness COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_bench.py -v)
+add_test(NAME bench_docs_current
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/bench.py --render --check)
+set_tests_properties(bench_harness bench_docs_current PROPERTIES LABELS verify TIMEOUT 120)

@@ -17,17 +17,17 @@ StatsCsv::StatsCsv(const std::string& path) : path_(path), tmp_(path + ".tmp"), 
     out_ << "step,time,dt,dt_limit,particles,fluid_cells,volume,liquid_volume,kinetic_energy,max_"
             "speed,"
             "pressure_iterations,pressure_residual,viscosity_iterations,reseed_added,"
-            "reseed_relocated,emitted";
+            "reseed_relocated,emitted,band_voxels";
     for (int i = 0; i < int(Stage::Count); ++i) out_ << ",seconds_" << stageName(Stage(i));
     out_ << '\n';
 }
 
 void StatsCsv::append(const SubstepStats& s) {
     out_ << fmt::format(
-        "{},{:.9g},{:.9g},{},{},{},{:.9g},{:.9g},{:.9g},{:.9g},{},{:.6g},{},{},{},{}", s.step,
+        "{},{:.9g},{:.9g},{},{},{},{:.9g},{:.9g},{:.9g},{:.9g},{},{:.6g},{},{},{},{},{}", s.step,
         s.time, s.dt, stepLimitName(s.limit), s.particles, s.fluidCells, s.volume, s.liquidVolume,
         s.kineticEnergy, s.maxSpeed, s.pressureIterations, s.pressureResidual,
-        s.viscosityIterations, s.reseedAdded, s.reseedRelocated, s.emitted);
+        s.viscosityIterations, s.reseedAdded, s.reseedRelocated, s.emitted, s.bandVoxels);
     for (double t : s.seconds.seconds) out_ << fmt::format(",{:.6g}", t);
     out_ << '\n';
 }

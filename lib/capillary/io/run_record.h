@@ -3,8 +3,8 @@
 // stats.csv columns: step,time,dt,dt_limit,particles,fluid_cells,volume (inside the
 //   level set), liquid_volume (the particles' region, sim/simulation.h),kinetic_energy,
 //   max_speed,pressure_iterations,pressure_residual,viscosity_iterations,reseed_added,
-//   reseed_relocated, emitted (particles added by fluid.emitters), then one column per
-//   stage: seconds_<stage>.
+//   reseed_relocated, emitted (particles added by fluid.emitters), band_voxels (active
+//   voxels of the substep's band), then one column per stage: seconds_<stage>.
 // run.json: {"capillary": version, "scene": <resolved scene as YAML text>, "scene_file",
 //   "petsc_options": [...], "versions": {petsc, openvdb, ...}, "ranks", "threads",
 //   "totals": {"wall_seconds", "substeps", "frames", "stage_seconds": {...}}}.

@@ -113,6 +113,7 @@ SubstepStats Simulation::substep(const TimeStep& ts) {
     const Volumes v = volumes();  // one pass over the band for both
     stats.volume = v.levelSet;
     stats.liquidVolume = v.liquid;
+    stats.bandVoxels = band_ ? int64_t(band_->activeVoxelCount()) : 0;
     stats.kineticEnergy = kineticEnergy();
     stats.maxSpeed = maxParticleSpeed();
     return stats;

@@ -34,6 +34,7 @@ struct SubstepStats {
     int64_t fluidCells = 0;
     double volume = 0;         // m³, inside φf (see Simulation::fluidVolume)
     double liquidVolume = 0;   // m³, the particles' region (Simulation::liquidVolume)
+    int64_t bandVoxels = 0;    // active voxels of the band the substep worked on
     double kineticEnergy = 0;  // J, Σ ½ m_p |v_p|²
     double maxSpeed = 0;       // m/s over particles
     int pressureIterations = 0;

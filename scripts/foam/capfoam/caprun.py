@@ -4,7 +4,7 @@
 
 Output goes to WORK/<case>-<variant>/capillary/, or to `out` (a clean folder either way): the solver's frames,
 stats.csv and run.json, and status.json — {"status": "ok" | "unavailable" | "failed",
-"reason": the solver's own error, "wall_seconds", "fps"} — which the comparison reads
+"reason": the solver's own error, "wall_seconds", "peak_rss_bytes", "fps"} — which the comparison reads
 to show this side as missing, and why, when the solver cannot run the case yet (e.g. a
 scene key it does not know: surface tension and contact angles land in later issues).
 """
@@ -31,6 +31,21 @@ def _first_error_lines(text, n=6):
     return "\n".join(errors[:n])
 
 
+def run_measured(cmd, **popen):
+    """Runs cmd to the end; (CompletedProcess with its text stdout/stderr, the child's
+    peak resident set size in bytes from wait4's rusage)."""
+    import os
+    import tempfile
+    with tempfile.TemporaryFile("w+") as out, tempfile.TemporaryFile("w+") as err:
+        child = subprocess.Popen(cmd, stdout=out, stderr=err, text=True, **popen)
+        _, code, usage = os.wait4(child.pid, 0)
+        child.returncode = os.waitstatus_to_exitcode(code)
+        out.seek(0)
+        err.seek(0)
+        done = subprocess.CompletedProcess(cmd, child.returncode, out.read(), err.read())
+    return done, int(usage.ru_maxrss) * 1024
+
+
 def run_capillary(case, work_root, binary=None, extra_sets=(), quiet=False, out=None, extra_args=(), scene=None):
     binary = pathlib.Path(binary or DEFAULT_BINARY)
     out = pathlib.Path(out) if out else case.work_dir(work_root) / "capillary"
@@ -51,8 +66,9 @@ def run_capillary(case, work_root, binary=None, extra_sets=(), quiet=False, out=
         cmd += list(extra_args)
         status["command"] = cmd
         t0 = time.monotonic()
-        proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        proc, rss = run_measured(cmd)
         status["wall_seconds"] = round(time.monotonic() - t0, 2)
+        status["peak_rss_bytes"] = rss
         if proc.returncode == 0:
             status["status"] = "ok"
             run = out / "run.json"

@@ -16,6 +16,7 @@ With n(t) the particle count, V_l(t) the liquid's volume (the particles' region,
                        energy decays: below 1)
   max_speed_final      |u|max of the last substep;  max_speed_max over the run
   finite               every number in the file is finite (no NaN or Inf)
+  fluid_cells_max, band_voxels_mean, band_voxels_max, particle_substeps (Σ_t n(t))
 and from run.json: substeps, wall_seconds, threads, the stage seconds.
 """
 import csv
@@ -63,7 +64,12 @@ def stats_metrics(out_dir):
         "max_speed_max": float(s["max_speed"].max()),
         "finite": bool(all(np.all(np.isfinite(v)) for k, v in s.items() if k != "dt_limit")),
         "fluid_cells_max": int(s["fluid_cells"].max()),
+        "fluid_cells_mean": float(s["fluid_cells"].mean()),
+        "particle_substeps": int(n.sum()),
     }
+    if "band_voxels" in s:
+        out["band_voxels_mean"] = float(s["band_voxels"].mean())
+        out["band_voxels_max"] = int(s["band_voxels"].max())
     run = pathlib.Path(out_dir) / "run.json"
     if run.is_file():
         doc = json.loads(run.read_text())

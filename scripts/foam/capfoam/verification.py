@@ -254,17 +254,19 @@ def commit():
         return "unknown"
 
 
-def execute(run, work_root, binary=None, keep=False, peers=None):
+def execute(run, work_root, binary=None, keep=False, peers=None, extra_args=()):
     """Runs and measures one Run; returns its result record. peers: {variant: measured}
-    of the runs at the same resolution, mode and sweep point, for "variant:" references."""
+    of the runs at the same resolution, mode and sweep point, for "variant:" references;
+    extra_args: more capillary-run arguments (--threads N, PETSc options)."""
     out = pathlib.Path(work_root) / run.case.name / run.folder
     sets = [f"{k}={v}" for k, v in run.sets.items()]
-    status = run_capillary(run.case, work_root, binary, extra_sets=sets, quiet=True, out=out, scene=run.scene)
+    status = run_capillary(run.case, work_root, binary, extra_sets=sets, quiet=True, out=out, scene=run.scene,
+                           extra_args=extra_args)
     rec = {"key": run.key, "mode": run.mode, "variant": run.variant, "cells": run.cells,
            "factor": run.factor, "value": run.value,
            "resolution": run.spec["resolution"]["label"], "dx": run.dx, "sweep": run.sweep,
            "set": run.sets, "command": status.get("command"), "status": status["status"],
-           "commit": commit(), "machine": machine(),
+           "peak_rss_bytes": status.get("peak_rss_bytes"), "commit": commit(), "machine": machine(),
            "finished": datetime.datetime.now().isoformat(timespec="seconds")}
     if status["status"] != "ok":
         rec.update(error=status.get("reason"), passed=False, checks=[])
@@ -316,7 +318,7 @@ def run_foam(name, variants, work_root, np=1):
         summary.pop("final", None)
         doc[v or "default"] = {"summary": summary, "wall_seconds": record.get("wall_seconds"),
                                "cpu_seconds": record.get("interfoam_cpu_seconds"), "np": np,
-                               "commit": commit(), "machine": machine(),
+                               "peak_rss_bytes": status.get("peak_rss_bytes"), "commit": commit(), "machine": machine(),
                                "finished": datetime.datetime.now().isoformat(timespec="seconds")}
         tmp = path.with_suffix(".json.tmp")
         tmp.write_text(dumps(doc) + "\n")
