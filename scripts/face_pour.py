@@ -2,37 +2,25 @@
 """face-pour: the talk's Figure 2 — water poured over a face in three variants.
 
 Runs (with --run) and measures cases/face-pour/scene.yaml in the three variants of the
-talk's Figure 2, renders a still of each with OpenVDB's vdb_render, and prints the table
-that cases/face-pour/README.md and docs/performance.md quote.
+talk's Figure 2, renders a still of each with OpenVDB's vdb_render, plots the retained
+fraction against time and prints a table of the variants' retained water and cost.
+
+The variants are cases/face-pour/case.json's, each its "capillary" --set overrides:
 
   no-extrapolation  colliders.0 replaced by the same mesh without contact_angle (Fig. 2a)
   theta45           scene.yaml as it is: contact_angle 45 (Fig. 2b)
   theta45-rough     + roughness {viscosity_multiplier: 10, band_voxels: 1} (Fig. 2c)
 
-Retained fraction (what "still on the head" means here), per output frame at time t:
+Retained fraction (what "still on the head" means here), per output frame: the
+particles within 3 mm of the head's surface and at least 10 mm above the domain's floor
+over the particles emitted so far, and the same ratio from the level set `surface`. The
+code and its full definition are scripts/foam/capfoam/retention.py's; the two distances are case.json's geometry (near_collider,
+floor_layer). The head's SDF is built by capillary-sdf once per output folder
+(collider-sdf.vdb there). The table's "unaccounted" is emitted + reseeding's additions −
+the final particles: 0 when no particle went missing.
 
-  N_head(t) = the frame's particles (read with OpenVDB's vdb_tool -vdb2points) within
-              3 mm of the head's surface (phi_head <= 3 mm, trilinear on the simulation
-              lattice) and at least 10 mm above the domain's floor (the floor is a closed
-              wall: the water shed from the face collects there, and a puddle beside the
-              neck would otherwise count as "on the head")
-  N_emit(t) = the sum of stats.csv `emitted` over the substeps ending by t
-  retained  = N_head(t) / N_emit(t)
-
-Every particle carries dx^3 / particles_per_cell of liquid, so these are volume ratios
-(reseeding moves the excess of cells with more than max_particles_per_cell to their
-neighbours and deletes none; the table's "unaccounted" says how many went missing).  The same ratio from the
-level set `surface` (liquid fraction f = clamp(1/2 - phi_water/dx, 0, 1) summed over the
-voxels with 0 < phi_head <= 3 mm above the floor layer, over the sum outside the head)
-is given beside it: at 1 mm voxels the averaged-spheres surface of a 2-4 mm stream holds
-about twice the particles' volume, so its absolute volumes are not used.
-
-phi_head is the head's signed distance built by capillary-sdf on the simulation's own
-voxel centres (the mesh offset by the half-voxel between the two lattices, so no
-interpolation between lattices), once per output folder (head-sdf.vdb there).
-
-The still: the head's and the last frame's water level sets united into one level set
-(min of the two distances on the simulation lattice, the front of the head only), with a
+The still: the head's and the frame's water level sets united into one level set (min
+of the two distances on the simulation lattice, the front of the head only), with a
 colour grid (water blue, skin grey), rendered by vdb_render from the front-left.
 
 Usage (from anywhere; the system /usr/bin/python3 has numpy, pyopenvdb, matplotlib, yaml):
@@ -46,7 +34,6 @@ frames, stats.csv and run.json, plus retained.csv (per frame) and, for all varia
 OUT/summary.json and OUT/face-pour-retained.png.
 """
 import argparse
-import csv
 import json
 import shutil
 import subprocess
@@ -55,33 +42,30 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-SCENE = ROOT / "cases/face-pour/scene.yaml"
-MESH_IN_SCENE = "../../build/data/meshes/head.off"    # relative to the scene file
-HEAD_SCALE = 0.0138
+sys.path.insert(0, str(ROOT / "scripts" / "foam"))
+from capfoam.cases import Case  # noqa: E402
 
-# Each variant: the --set overrides applied to scene.yaml (the same role as a case.json
-# variant's "capillary" entries in the other cases; face-pour has no OpenFOAM side, so it
-# has no case.json, which scripts/foam would pick up).
-VARIANTS = {
-    "no-extrapolation": {
-        "figure": "2a",
-        "about": "no contact angle: the fluid SDF is not extrapolated into the head",
-        "set": ["colliders.0={mesh: {file: %s, scale: %g}}" % (MESH_IN_SCENE, HEAD_SCALE)],
-    },
-    "theta45": {
-        "figure": "2b",
-        "about": "contact angle 45 deg (scene.yaml as it is)",
-        "set": [],
-    },
-    "theta45-rough": {
-        "figure": "2c",
-        "about": "contact angle 45 deg, 10x viscosity in a one-voxel band",
-        "set": ["colliders.0.mesh.roughness={viscosity_multiplier: 10, band_voxels: 1}"],
-    },
-}
+CASE = "face-pour"
+SCENE = ROOT / "cases" / CASE / "scene.yaml"
 
-NEAR_HEAD = 0.003      # m: "on the head" = within this distance of its surface
-FLOOR_LAYER = 0.010    # m: water lower than this above the domain floor is not counted
+# Each variant: the --set overrides applied to scene.yaml, its case.json variant's
+# "capillary" entries.
+VARIANTS = {name: {"figure": v.get("figure", "?"), "about": v.get("about", ""),
+                   "set": [f"{k}={val}" for k, val in Case(CASE, name).capillary_sets.items()]}
+            for name, v in Case(CASE).spec["variants"].items()}
+GEOMETRY = Case(CASE).geometry          # near_collider, floor_layer: what "on the head" means
+
+
+def load_modules():
+    global np, vdb, yaml, R
+    try:
+        import numpy as np
+        import pyopenvdb as vdb
+        import yaml
+        from capfoam import retention as R
+    except ImportError as e:
+        raise Fail(f"{e}: run this script with the system /usr/bin/python3 (Debian's python3-numpy, "
+                   f"python3-openvdb, python3-yaml), not a python3 earlier on PATH")
 
 
 class Fail(Exception):
@@ -95,17 +79,6 @@ def need_file(path, what, hint=""):
     return p
 
 
-def load_modules():
-    global np, vdb, yaml
-    try:
-        import numpy as np
-        import pyopenvdb as vdb
-        import yaml
-    except ImportError as e:
-        raise Fail(f"{e}: run this script with the system /usr/bin/python3 (Debian's python3-numpy, "
-                   f"python3-openvdb, python3-yaml), not a python3 earlier on PATH")
-
-
 # --- running ----------------------------------------------------------------------------
 
 def run_variant(name, out, binary, extra_sets, force):
@@ -114,7 +87,8 @@ def run_variant(name, out, binary, extra_sets, force):
         print(f"face_pour: {name}: finished output in {d} (--force to run again)")
         return
     need_file(binary, "capillary-run", "build it, or pass --binary")
-    need_file(SCENE.parent / MESH_IN_SCENE, "head.off from Debian's libcgal-demo",
+    mesh = yaml.safe_load(SCENE.read_text())["colliders"][0]["mesh"]["file"]
+    need_file(SCENE.parent / mesh, "head.off from Debian's libcgal-demo",
               "scripts/setup.sh extracts it into build/data/meshes")
     d.mkdir(parents=True, exist_ok=True)
     cmd = [str(binary), str(SCENE), "--out", str(d), "--quiet"]
@@ -136,164 +110,22 @@ def _quote(s):
     return s if all(c.isalnum() or c in "/._-=:" for c in s) else "'" + s + "'"
 
 
-# --- reading a run ----------------------------------------------------------------------
-
-def read_run(d):
-    run = json.loads(need_file(d / "run.json", "capillary-run's run record (the run has not finished?)",
-                               "scripts/face_pour.py --run").read_text())
-    scene = yaml.safe_load(run["scene"])
-    stats_path = need_file(d / "stats.csv", "capillary-run's per-substep statistics")
-    with open(stats_path) as f:
-        rows = list(csv.DictReader(f))
-    if not rows:
-        raise Fail(f"{stats_path}: no substeps recorded")
-    for key in ("time", "particles", "emitted"):
-        if key not in rows[0]:
-            raise Fail(f"{stats_path}: no column '{key}' (columns: {', '.join(rows[0])})")
-    return run, scene, rows
-
-
-def frames_of(d):
-    out = []
-    for p in sorted(d.glob("frame.*.vdb")):
-        try:
-            out.append((int(p.name.split(".")[1]), p))
-        except ValueError:
-            pass
-    if not out:
-        raise Fail(f"{d}: no frame.NNNN.vdb files")
-    return out
-
+# --- measuring --------------------------------------------------------------------------
 
 def frame_rate(d):
     """(fps, output.every) of a finished run."""
-    _, scene, _ = read_run(d)
+    _, scene, _ = R.read_run(d)
     return float(scene["time"]["fps"]), int(scene["output"]["every"])
 
 
-def lattice(scene):
-    """(origin of voxel centre 0, dx, cell counts) of the simulation grid."""
-    dom = scene["domain"]
-    dx = float(dom["dx"])
-    lo = np.array(dom["min"], float)
-    n = np.round((np.array(dom["max"], float) - lo) / dx).astype(int)
-    return lo + 0.5 * dx, dx, n
-
-
-def head_sdf(d, scene, sdf_binary, band_voxels=5):
-    """phi_head on the simulation lattice: (ConstAccessor-backed dense array, its lowest index)."""
-    origin, dx, _ = lattice(scene)
-    mesh = scene["colliders"][0]["mesh"]
-    mesh_path = (SCENE.parent / mesh["file"]).resolve()
-    need_file(mesh_path, "the head mesh", "scripts/setup.sh extracts it into build/data/meshes")
-    # capillary-sdf puts voxel centres at k*dx; shifting the mesh by -s puts the simulation's
-    # centres (origin + i*dx, origin = k0*dx + s) on that lattice: index i <-> k = i + k0.
-    k0 = np.floor(origin / dx + 1e-6).astype(int)
-    shift = origin - k0 * dx
-    offset = np.array(mesh.get("offset", [0, 0, 0]), float) - shift
-    path, stamp = d / "head-sdf.vdb", d / "head-sdf.args"
-    args = [str(mesh_path), "--scale", repr(float(mesh.get("scale", 1))),
-            "--offset", *[repr(float(v)) for v in offset], "--dx", repr(dx), "--band", str(band_voxels)]
-    # Built once per output folder; again when the mesh, scale or lattice differ.
-    if not path.is_file() or not stamp.is_file() or stamp.read_text() != " ".join(args):
-        need_file(sdf_binary, "capillary-sdf", "build it, or pass --sdf-binary")
-        cmd = [str(sdf_binary), *args, "--out", str(path), "--quiet"]
-        r = subprocess.run(cmd, capture_output=True, text=True)
-        if r.returncode != 0:
-            raise Fail(f"capillary-sdf failed ({' '.join(cmd)}):\n{r.stderr.strip()}")
-        stamp.write_text(" ".join(args))
-    grid = vdb.read(str(path), "collider")
-    return grid, k0
-
-
-def dense(grid, lo, shape):
-    """The grid's values over the index box [lo, lo + shape) as a float32 array."""
-    a = np.empty(tuple(int(s) for s in shape), dtype=np.float32)
-    grid.copyToArray(a, ijk=tuple(int(v) for v in lo))
-    return a
-
-
-# --- measuring --------------------------------------------------------------------------
-
-def read_points(vdb_file, tmp):
-    """(N, 3) float positions of the frame's `particles` point grid, through vdb_tool."""
-    tool = shutil.which("vdb_tool")
-    if not tool:
-        raise Fail("vdb_tool not found on PATH (Debian package libopenvdb-tools): "
-                   "pyopenvdb cannot read point grids")
-    r = subprocess.run([tool, "-quiet", "-read", str(vdb_file), "grids=particles", "-vdb2points",
-                        "-write", str(tmp)], capture_output=True, text=True)
-    if r.returncode != 0 and "empty PointDataGrid" in (r.stderr + r.stdout):
-        return np.zeros((0, 3))                          # e.g. frame 0 before the pour
-    if r.returncode != 0 or not tmp.is_file():
-        raise Fail(f"vdb_tool could not extract the points of {vdb_file}: {(r.stderr or r.stdout).strip()}")
-    data = tmp.read_bytes()
-    tmp.unlink()
-    end = data.find(b"end_header\n")
-    header = data[:end].decode("ascii", "replace").splitlines()
-    n = next((int(l.split()[2]) for l in header if l.startswith("element vertex")), None)
-    if n is None or "format binary_little_endian 1.0" not in header:
-        raise Fail(f"{vdb_file}: unexpected PLY from vdb_tool (header: {header[:4]})")
-    props = [l.split()[2] for l in header if l.startswith("property float")]
-    body = np.frombuffer(data, dtype="<f4", count=n * len(props), offset=end + len("end_header\n"))
-    return body.reshape(n, len(props))[:, :3].astype(float)
-
-
-def trilinear(a, g):
-    """a sampled at fractional indices g (N, 3), clamped to the array."""
-    g = np.clip(g, 0, np.array(a.shape) - 1.000001)
-    i = np.floor(g).astype(int)
-    w = g - i
-    out = np.zeros(len(g))
-    for corner in range(8):
-        o = [(corner >> k) & 1 for k in range(3)]
-        wt = np.prod([w[:, k] if o[k] else 1 - w[:, k] for k in range(3)], axis=0)
-        out += wt * a[i[:, 0] + o[0], i[:, 1] + o[1], i[:, 2] + o[2]]
-    return out
-
-
 def measure(name, d, sdf_binary, at_time=None):
-    run, scene, rows = read_run(d)
-    origin, dx, n = lattice(scene)
-    ppc = int(scene["solver"]["particles_per_cell"])
-    fps = float(scene["time"]["fps"])
-    every = int(scene["output"]["every"])
-    y_floor = float(scene["domain"]["min"][1]) + FLOOR_LAYER
-    head, k0 = head_sdf(d, scene, sdf_binary)
-    phi_h = dense(head, k0, n)                           # on the domain's cells
-    centres_y = origin[1] + dx * np.arange(n[1])
-    above_floor = (centres_y >= y_floor)[None, :, None]
-    outside = phi_h > 0
-    near = outside & (phi_h <= NEAR_HEAD) & above_floor
-    t_rows = np.array([float(r["time"]) for r in rows])
-    emitted_cum = np.cumsum([int(r["emitted"]) for r in rows])
-    vp = dx ** 3 / ppc
-    series = []
-    for k, path in frames_of(d):
-        t = k * every / fps
-        i = np.searchsorted(t_rows, t * (1 + 1e-9), side="right")
-        n_emit = int(emitted_cum[i - 1]) if i > 0 else 0
-        pts = read_points(path, d / f".points.{k:04d}.ply")
-        ph = trilinear(phi_h, (pts - origin) / dx) if len(pts) else np.zeros(0)
-        on = (ph <= NEAR_HEAD) & (pts[:, 1] >= y_floor) if len(pts) else np.zeros(0, bool)
-        floor = pts[:, 1] < y_floor if len(pts) else np.zeros(0, bool)
-        water = vdb.read(str(path), "surface")
-        f = np.clip(0.5 - dense(water, (0, 0, 0), n) / dx, 0.0, 1.0)
-        ls_head, ls_all = float(f[near].sum()), float(f[outside].sum())
-        series.append({"frame": k, "time": t, "particles": len(pts), "emitted": n_emit,
-                       "on_head": int(on.sum()), "on_floor": int(floor.sum()),
-                       "emitted_m3": n_emit * vp, "on_head_m3": int(on.sum()) * vp,
-                       "retained": on.sum() / n_emit if n_emit else float("nan"),
-                       "levelset_in_domain_m3": ls_all * dx ** 3, "levelset_on_head_m3": ls_head * dx ** 3,
-                       "levelset_retained": ls_head / ls_all if ls_all > 0 else float("nan")})
-    with open(d / "retained.csv", "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=list(series[0]))
-        w.writeheader()
-        w.writerows(series)
-    particles = [int(r["particles"]) for r in rows]
-    emitted_total = int(emitted_cum[-1])
-    added = sum(int(r.get("reseed_added", 0) or 0) for r in rows)
-    relocated = sum(int(r.get("reseed_relocated", 0) or 0) for r in rows)
+    """capfoam/retention.py's retained fraction of every frame (retained.csv) and the
+    run's cost and particle accounting; the row at at_time (default: the last frame)."""
+    run, scene, rows = R.read_run(d)
+    fps, every = float(scene["time"]["fps"]), int(scene["output"]["every"])
+    series = R.retention_series(d, GEOMETRY["near_collider"], GEOMETRY["floor_layer"], sdf_binary)
+    R.write_csv(series, d / "retained.csv")
+    emitted_total, added, relocated, final, unaccounted = R.accounting(rows)
     dts = [float(r["dt"]) for r in rows]
     limits = {}
     for r in rows:
@@ -310,11 +142,11 @@ def measure(name, d, sdf_binary, at_time=None):
         "variant": name, "figure": VARIANTS.get(name, {}).get("figure", "?"),
         "wall_seconds": totals.get("wall_seconds"), "substeps": totals.get("substeps", len(rows)),
         "threads": run.get("threads"), "stage_seconds": totals.get("stage_seconds", {}),
-        "simulated_seconds": float(t_rows[-1]), "dt_min": min(dts), "dt_max": max(dts),
+        "simulated_seconds": float(rows[-1]["time"]), "dt_min": min(dts), "dt_max": max(dts),
         "dt_limits": limits,
-        "peak_particles": max(particles), "final_particles": particles[-1],
+        "peak_particles": max(int(r["particles"]) for r in rows), "final_particles": final,
         "emitted_particles": emitted_total, "reseed_added": added, "reseed_relocated": relocated,
-        "particles_unaccounted": emitted_total + added - particles[-1],
+        "particles_unaccounted": unaccounted,
         "frame": last["frame"], "time": last["time"], "emitted_m3": last["emitted_m3"], "on_head_m3": last["on_head_m3"],
         "on_floor": last["on_floor"], "on_head": last["on_head"], "retained": last["retained"],
         "levelset_retained": last["levelset_retained"], "series": series,
@@ -328,9 +160,9 @@ def render(name, d, sdf_binary, png, res, frame=None):
     if not vdb_render:
         raise Fail("vdb_render not found on PATH (Debian package libopenvdb-tools); "
                    "pass --no-render to measure without the stills")
-    _, scene, _ = read_run(d)
-    origin, dx, n = lattice(scene)
-    head, k0 = head_sdf(d, scene, sdf_binary)
+    run, scene, _ = R.read_run(d)
+    origin, dx, n = R.lattice(scene)
+    head, k0 = R.collider_sdf(d, run, scene, sdf_binary)
     # The render box: the front of the head (x below 0.02 m) and the whole domain, in
     # simulation indices.
     hlo, hhi = head.evalActiveVoxelBoundingBox()
@@ -339,14 +171,14 @@ def render(name, d, sdf_binary, png, res, frame=None):
     hi[0] = min(hi[0], int(round((0.02 - origin[0]) / dx)))
     shape = hi - lo + 1
     band = float(head.background)
-    phi_h = dense(head, lo + k0, shape)
-    frames = dict(frames_of(d))
+    phi_h = R.dense(head, lo + k0, shape)
+    frames = dict(R.frames_of(d))
     k = max(frames) if frame is None else frame
     if k not in frames:
         raise Fail(f"{d}: no frame.{k:04d}.vdb")
     last = frames[k]
     water = vdb.read(str(last), "surface")
-    phi_w = dense(water, lo, shape)
+    phi_w = R.dense(water, lo, shape)
     # Only the water in the domain (the SDF continues, mirrored, beyond the walls) and
     # outside the head.
     idx = [np.arange(lo[a], hi[a] + 1) for a in range(3)]
@@ -434,8 +266,10 @@ def main():
                     help="measure and render the frame at this time (default: the last frame "
                          "time that every measured variant has)")
     args = ap.parse_args()
+    errors = (Fail,)
     try:
         load_modules()
+        errors = (Fail, R.Fail)          # the measurement's own errors print alike
         out = Path(args.out).resolve()
         names = args.variant or list(VARIANTS)
         if args.run:
@@ -453,7 +287,7 @@ def main():
             for n in names:
                 sc = yaml.safe_load(json.loads(need_file(out / n / "run.json", "capillary-run's run record "
                                                          "(the run has not finished?)").read_text())["scene"])
-                ends.append(max(frames_of(out / n))[0] * int(sc["output"]["every"]) / float(sc["time"]["fps"]))
+                ends.append(R.frame_time(sc, max(R.frames_of(out / n))[0]))
             at = min(ends)
         results = []
         for name in names:
@@ -484,7 +318,7 @@ def main():
                   f"unaccounted {r['particles_unaccounted']}, on the floor layer {r['on_floor']} particles")
         print(f"face_pour: per-frame retained.csv in each of {out}/<variant>/, summary {out / 'summary.json'}")
         return 0
-    except Fail as e:
+    except errors as e:
         print(f"face_pour: error: {e}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

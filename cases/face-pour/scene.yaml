@@ -8,7 +8,7 @@
 # measured at 1 s, the issue's time, while the water still pours (README.md).
 # The domain is only the front of the face (x < -0.035 m, chin to above the forehead):
 # 1 mm voxels, 80 x 165 x 90 cells; the water that leaves the face collects on the floor.
-# Variants (scripts/face_pour.py, README.md): "no-extrapolation" replaces colliders.0 with
+# Variants (case.json, README.md): "no-extrapolation" replaces colliders.0 with
 # the same mesh without contact_angle (the talk's Fig. 2a); "theta45" is this file (2b);
 # "theta45-rough" adds roughness {viscosity_multiplier: 10, band_voxels: 1} (2c).
 domain: {min: [-0.115, 0.050, -0.045], max: [-0.035, 0.215, 0.045], dx: 0.001, walls: free_slip}

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """The verification harness's own arithmetic (scripts/foam/capfoam: verification,
-metrics step 7, ridge), against answers written down here.
+metrics step 7, ridge, retention), against answers written down here.
 
   /usr/bin/python3 tests/verify/test_verification.py -v
 """
@@ -12,7 +12,7 @@ import unittest
 import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "scripts" / "foam"))
-from capfoam import metrics, ridge, verification  # noqa: E402
+from capfoam import metrics, retention, ridge, verification  # noqa: E402
 from capfoam.cases import Case  # noqa: E402
 
 
@@ -87,6 +87,21 @@ class RiseSurface(unittest.TestCase):
         want = np.mean([arc[(x >= a) & (x < b), 1].mean() for a, b in edges]) - y0
         self.assertAlmostEqual(out["mean_surface_height"], want, delta=1e-9)
         self.assertAlmostEqual(out["reservoir_level"], y0, delta=1e-12)
+
+
+class Retention(unittest.TestCase):
+    def test_trilinear_reads_a_linear_field_exactly_and_clamps_at_the_edges(self):
+        i, j, k = np.meshgrid(np.arange(4), np.arange(5), np.arange(6), indexing="ij")
+        a = (1 + 2 * i - 3 * j + 0.5 * k).astype(np.float32)
+        g = np.array([[0.25, 1.5, 2.75], [2.9, 3.1, 0.0], [-1.0, 0.0, 0.0]])
+        want = [1 + 0.5 - 4.5 + 1.375, 1 + 5.8 - 9.3, 1.0]
+        np.testing.assert_allclose(retention.trilinear(a, g), want, atol=1e-5)
+
+    def test_every_emitted_particle_is_accounted_for(self):
+        rows = [{"emitted": "10", "reseed_added": "0", "particles": "10"},
+                {"emitted": "10", "reseed_added": "2", "particles": "22"},
+                {"emitted": "0", "reseed_added": "0", "particles": "21"}]
+        self.assertEqual(retention.accounting(rows), (20, 2, 0, 21, 1))
 
 
 class Ridge(unittest.TestCase):
