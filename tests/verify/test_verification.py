@@ -49,6 +49,22 @@ class Checks(unittest.TestCase):
         self.assertFalse(out["pass"])
         self.assertIn("rest", out["note"])
 
+    def test_an_order_passes_when_the_difference_reaches_its_minimum(self):
+        order = {"label": "more than a", "metric": "m", "reference": "variant:a", "min_difference": 0}
+        self.assertTrue(verification.evaluate(order, self.case, {"m": 0.45}, {"a": {"m": 0.10}})["pass"])
+        self.assertTrue(verification.evaluate(order, self.case, {"m": 0.10}, {"a": {"m": 0.10}})["pass"])
+        self.assertFalse(verification.evaluate(order, self.case, {"m": 0.09}, {"a": {"m": 0.10}})["pass"])
+        margin = {**order, "min_difference": 0.05}
+        out = verification.evaluate(margin, self.case, {"m": 0.14}, {"a": {"m": 0.10}})
+        self.assertFalse(out["pass"])
+        self.assertAlmostEqual(out["error"], 0.04)
+        self.assertEqual(out["min_difference"], 0.05)
+        self.assertTrue(verification.evaluate(margin, self.case, {"m": 0.16}, {"a": {"m": 0.10}})["pass"])
+        # without the other variant's run, or without a reference at all, an order fails
+        self.assertFalse(verification.evaluate(order, self.case, {"m": 0.45}, {})["pass"])
+        self.assertFalse(verification.evaluate({"label": "x", "metric": "m", "min_difference": 0},
+                                               self.case, {"m": 0.45})["pass"])
+
     def test_every_case_plans_its_runs_and_names_known_references(self):
         for name in verification.verify_case_names():
             for mode in ("quick", "full"):

@@ -39,7 +39,12 @@ openfoam-reference.json by `scripts/verify.py --foam` (shown, not judged, while 
 none); it passes when
 
   |measured − reference| ≤ abs_tol,  |measured − reference| ≤ rel_tol·|reference|,
+  measured − reference ≥ min_difference,
   measured ≤ max,  measured ≥ min      (whichever the check states; all of them).
+
+min_difference states an order, not an accuracy: with "reference": "variant:a" and
+"min_difference": 0 the run passes when its value is at least variant a's (a positive
+value asks for that margin), e.g. one variant's retained water exceeding another's.
 
 A sweep point is either scene keys or {"factor": "σ", "value": "10×", "set": {...},
 "cells": N} (a labelled point of a one-factor-at-a-time map; "cells" changes the
@@ -182,6 +187,11 @@ def evaluate(check, case, measured, peers=None):
         if "rel_tol" in check:
             out["rel_tol"] = check["rel_tol"]
             ok &= abs(err) <= check["rel_tol"] * abs(ref)
+        if "min_difference" in check:
+            out["min_difference"] = check["min_difference"]
+            ok &= err >= check["min_difference"]
+    if "min_difference" in check and ref is None:      # an order needs its reference
+        ok = False
     for bound in ("max", "min"):
         if bound in check:
             out[bound] = check[bound]

@@ -37,6 +37,9 @@ def _tolerance(c):
         parts.append(f"±{_fmt(c['abs_tol'], unit)} {sym}".strip())
     if "rel_tol" in c:
         parts.append(f"±{100 * c['rel_tol']:g}%")
+    if "min_difference" in c:
+        d = c["min_difference"]
+        parts.append("≥ reference" + (f" {'+' if d > 0 else '−'} {_fmt(abs(d), unit)} {sym}".rstrip() if d else ""))
     if "max" in c:
         parts.append(f"≤ {_fmt(c['max'], unit)} {sym}".strip())
     if "min" in c:
@@ -69,10 +72,15 @@ def _docs():
     return out
 
 
+def _accuracy(c):
+    """A check of accuracy against a reference (an order, min_difference, is not one)."""
+    return c.get("reference") is not None and "min_difference" not in c
+
+
 def headline(run):
-    """(relative error, wall seconds) of a run's first check that has a reference."""
+    """(relative error, wall seconds) of a run's first check of accuracy."""
     for c in run.get("checks", []):
-        if c.get("reference") and c.get("measured") is not None:
+        if _accuracy(c) and c.get("reference") and c.get("measured") is not None:
             return abs(c["measured"] - c["reference"]) / abs(c["reference"]), run.get("wall_seconds")
     return None, run.get("wall_seconds")
 
@@ -94,8 +102,9 @@ def validation_md(docs):
         claim = doc.get("claim") or ""
         lines.append(f"| [{name}](#{name}) | {claim} | {passed} / {len(runs)} | {wall:.0f} |")
     lines += ["", "## Speed and accuracy", "",
-              "Each run's first check with a reference: its relative error against the run's wall",
-              "time, for every case and resolution (the trade a user makes by choosing `domain.dx`).", "",
+              "Each run's first check with a reference (an order between variants is not one): its",
+              "relative error against the run's wall time, for every case and resolution (the trade",
+              "a user makes by choosing `domain.dx`).", "",
               f"![error against wall time](figures/{FIGURE.name})", "",
               "| case | variant | resolution | check | error | wall (s) | substeps | particles |",
               "|---|---|---|---|---:|---:|---:|---:|"]
@@ -103,7 +112,7 @@ def validation_md(docs):
         if _is_map(name):
             continue
         for r in doc.get("runs", []):
-            c = next((c for c in r.get("checks", []) if c.get("reference")), None)
+            c = next((c for c in r.get("checks", []) if _accuracy(c) and c.get("reference")), None)
             lines.append(f"| {name} | {r.get('variant') or '—'} | {r['resolution']} = {r['cells']:g} | "
                          f"{c['label'] if c else '—'} | {_error(c) if c else '—'} | "
                          f"{_fmt(r.get('wall_seconds'), '', 4)} | {r.get('substeps', '—')} | {r.get('particles', '—')} |")
