@@ -10,6 +10,7 @@ With n(t) the particle count, V_l(t) the liquid's volume (the particles' region,
   liquid_volume_drift  max_t |V_l(t) − V_l(0)| / V_l(0)
   level_set_volume_drift  max_t |V(t) − V(0)| / V(0)
   final_liquid_volume_change  V_l(end) / V_l(0) − 1;  final_level_set_volume_change alike
+                       (the drifts and changes are NaN for a run that starts empty, a pour)
   kinetic_energy_max, kinetic_energy_final, kinetic_energy_late_over_early
                        the last: the peak of E over the last third of the substeps over
                        its peak over the first two thirds (a relaxing or static drop's
@@ -41,6 +42,10 @@ def _drift(v):
     return float(np.max(np.abs(v - v[0])) / v[0]) if v[0] else math.nan
 
 
+def _change(v):
+    return float(v[-1] / v[0] - 1) if v[0] else math.nan
+
+
 def stats_metrics(out_dir):
     s = read_stats(out_dir)
     n, t, E = s["particles"], s["time"], s["kinetic_energy"]
@@ -54,8 +59,8 @@ def stats_metrics(out_dir):
         "particles_lost": float(1 - n.min() / n[0]) if n[0] else math.nan,
         "liquid_volume_drift": _drift(s["liquid_volume"]),
         "level_set_volume_drift": _drift(s["volume"]),
-        "final_liquid_volume_change": float(s["liquid_volume"][-1] / s["liquid_volume"][0] - 1),
-        "final_level_set_volume_change": float(s["volume"][-1] / s["volume"][0] - 1),
+        "final_liquid_volume_change": _change(s["liquid_volume"]),
+        "final_level_set_volume_change": _change(s["volume"]),
         "kinetic_energy_max": float(E.max()),
         "kinetic_energy_final": float(E[-1]),
         "kinetic_energy_late_over_early": late / early if early > 0 else math.nan,
