@@ -5,7 +5,8 @@ Runs (with --run) and measures cases/face-pour/scene.yaml in the three variants 
 talk's Figure 2, renders a still of each with OpenVDB's vdb_render, plots the retained
 fraction against time and prints a table of the variants' retained water and cost.
 
-The variants are cases/face-pour/case.json's, each its "capillary" --set overrides:
+The variants are cases/face-pour/case.json's, each its "capillary" --set overrides (the
+same runs as scripts/verify.py --full face-pour, which judges their order):
 
   no-extrapolation  colliders.0 replaced by the same mesh without contact_angle (Fig. 2a)
   theta45           scene.yaml as it is: contact_angle 45 (Fig. 2b)
@@ -14,7 +15,8 @@ The variants are cases/face-pour/case.json's, each its "capillary" --set overrid
 Retained fraction (what "still on the head" means here), per output frame: the
 particles within 3 mm of the head's surface and at least 10 mm above the domain's floor
 over the particles emitted so far, and the same ratio from the level set `surface`. The
-code and its full definition are scripts/foam/capfoam/retention.py's; the two distances are case.json's geometry (near_collider,
+code and its full definition are scripts/foam/capfoam/retention.py's, the one the
+verification uses; the two distances are case.json's geometry (near_collider,
 floor_layer). The head's SDF is built by capillary-sdf once per output folder
 (collider-sdf.vdb there). The table's "unaccounted" is emitted + reseeding's additions −
 the final particles: 0 when no particle went missing.
@@ -49,7 +51,7 @@ CASE = "face-pour"
 SCENE = ROOT / "cases" / CASE / "scene.yaml"
 
 # Each variant: the --set overrides applied to scene.yaml, its case.json variant's
-# "capillary" entries.
+# "capillary" entries (the same runs as scripts/verify.py --full face-pour).
 VARIANTS = {name: {"figure": v.get("figure", "?"), "about": v.get("about", ""),
                    "set": [f"{k}={val}" for k, val in Case(CASE, name).capillary_sets.items()]}
             for name, v in Case(CASE).spec["variants"].items()}

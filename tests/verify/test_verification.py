@@ -65,6 +65,15 @@ class Checks(unittest.TestCase):
         self.assertFalse(verification.evaluate({"label": "x", "metric": "m", "min_difference": 0},
                                                self.case, {"m": 0.45})["pass"])
 
+    def test_face_pour_runs_each_variant_after_the_one_it_is_ordered_against(self):
+        runs = verification.plan("face-pour", "full")
+        self.assertEqual([r.variant for r in runs], ["no-extrapolation", "theta45", "theta45-rough"])
+        self.assertEqual(verification.plan("face-pour", "quick"), [])
+        for i, run in enumerate(runs):
+            self.assertAlmostEqual(run.sets["domain.dx"], 0.001)
+            orders = [c for c in run.checks if "min_difference" in c]
+            self.assertEqual([c["reference"] for c in orders], [f"variant:{runs[i - 1].variant}"] if i else [])
+
     def test_every_case_plans_its_runs_and_names_known_references(self):
         for name in verification.verify_case_names():
             for mode in ("quick", "full"):

@@ -239,7 +239,8 @@ def accounting(rows):
 
 
 def summary(d, geometry=None, sdf_binary=None):
-    """A pour's numbers: at the last frame retained, levelset_retained, time, emitted_m3, on_head_m3; the particles'
+    """The verification's numbers of a pour (verification.py, kind "pour"): at the last
+    frame retained, levelset_retained, time, emitted_m3, on_head_m3; the particles'
     unaccounted fraction; and by_time, [time, retained] of every frame. geometry: the
     case's, its "near_collider" and "floor_layer" (m) the distances above."""
     g = geometry or {}

@@ -29,7 +29,8 @@ is not run in that mode. A run is one (variant, cells, sweep point). Its scene i
 in order, the variant's "capillary" keys, the block's "set", the mode's "set", the sweep
 point's keys and domain.dx = length / cells; its frames go to a clean work folder. It
 is measured by one code for every case: metrics.py on the frames (series.py's summary,
-`summary.*`), run_stats.py on stats.csv and run.json (`stats.*`) and the few derived
+`summary.*`; a "pour" case's summary is retention.py's, the poured water still on its
+collider), run_stats.py on stats.csv and run.json (`stats.*`) and the few derived
 numbers below (`derived.*`). A check's reference is a number, "analytic.<key>"
 (analytic.expected of the case's physics), "physics.<key>", or "variant:<name>": the same
 metric measured by that variant's run at the same resolution, mode and sweep point (a
@@ -65,8 +66,8 @@ import subprocess
 
 import numpy as np
 
-from . import analytic, run_stats, series
-from .caprun import run_capillary
+from . import analytic, retention, run_stats, series
+from .caprun import DEFAULT_BINARY, run_capillary
 from .cases import ROOT, Case, _merge, case_names
 
 RESULTS = ROOT / "results"
@@ -287,6 +288,9 @@ def execute(run, work_root, binary=None, keep=False, peers=None):
         rows = series.capillary_series(run.case, out, fps)
         summary = series.summarise(run.case, rows)
         summary.pop("final", None)
+    if run.case.kind == "pour":            # the poured water on colliders.0 (retention.py)
+        sdf = pathlib.Path(binary or DEFAULT_BINARY).parent / "capillary-sdf"
+        summary = retention.summary(out, run.case.geometry, sdf)
     measured = {"summary": summary, "stats": stats, "derived": derived(run.case, rows, summary, stats, out)}
     checks = [evaluate(c, run.case, measured, peers) for c in run.checks]
     rec.update(measured=measured, checks=checks, passed=all(c["pass"] or c.get("report_only") for c in checks) and stats["finite"],
