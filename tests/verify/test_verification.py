@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """The verification harness's own arithmetic (scripts/foam/capfoam: verification,
-metrics step 7, ridge), against answers written down here.
+metrics step 7, ridge, retention), against answers written down here.
 
   /usr/bin/python3 tests/verify/test_verification.py -v
 """
@@ -12,7 +12,7 @@ import unittest
 import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "scripts" / "foam"))
-from capfoam import metrics, ridge, verification  # noqa: E402
+from capfoam import metrics, retention, ridge, verification  # noqa: E402
 from capfoam.cases import Case  # noqa: E402
 
 
@@ -48,6 +48,31 @@ class Checks(unittest.TestCase):
         out = verification.evaluate(check, self.case, {"m": 61.0}, {})
         self.assertFalse(out["pass"])
         self.assertIn("rest", out["note"])
+
+    def test_an_order_passes_when_the_difference_reaches_its_minimum(self):
+        order = {"label": "more than a", "metric": "m", "reference": "variant:a", "min_difference": 0}
+        self.assertTrue(verification.evaluate(order, self.case, {"m": 0.45}, {"a": {"m": 0.10}})["pass"])
+        self.assertTrue(verification.evaluate(order, self.case, {"m": 0.10}, {"a": {"m": 0.10}})["pass"])
+        self.assertFalse(verification.evaluate(order, self.case, {"m": 0.09}, {"a": {"m": 0.10}})["pass"])
+        margin = {**order, "min_difference": 0.05}
+        out = verification.evaluate(margin, self.case, {"m": 0.14}, {"a": {"m": 0.10}})
+        self.assertFalse(out["pass"])
+        self.assertAlmostEqual(out["error"], 0.04)
+        self.assertEqual(out["min_difference"], 0.05)
+        self.assertTrue(verification.evaluate(margin, self.case, {"m": 0.16}, {"a": {"m": 0.10}})["pass"])
+        # without the other variant's run, or without a reference at all, an order fails
+        self.assertFalse(verification.evaluate(order, self.case, {"m": 0.45}, {})["pass"])
+        self.assertFalse(verification.evaluate({"label": "x", "metric": "m", "min_difference": 0},
+                                               self.case, {"m": 0.45})["pass"])
+
+    def test_face_pour_runs_each_variant_after_the_one_it_is_ordered_against(self):
+        runs = verification.plan("face-pour", "full")
+        self.assertEqual([r.variant for r in runs], ["no-extrapolation", "theta45", "theta45-rough"])
+        self.assertEqual(verification.plan("face-pour", "quick"), [])
+        for i, run in enumerate(runs):
+            self.assertAlmostEqual(run.sets["domain.dx"], 0.001)
+            orders = [c for c in run.checks if "min_difference" in c]
+            self.assertEqual([c["reference"] for c in orders], [f"variant:{runs[i - 1].variant}"] if i else [])
 
     def test_every_case_plans_its_runs_and_names_known_references(self):
         for name in verification.verify_case_names():
@@ -87,6 +112,21 @@ class RiseSurface(unittest.TestCase):
         want = np.mean([arc[(x >= a) & (x < b), 1].mean() for a, b in edges]) - y0
         self.assertAlmostEqual(out["mean_surface_height"], want, delta=1e-9)
         self.assertAlmostEqual(out["reservoir_level"], y0, delta=1e-12)
+
+
+class Retention(unittest.TestCase):
+    def test_trilinear_reads_a_linear_field_exactly_and_clamps_at_the_edges(self):
+        i, j, k = np.meshgrid(np.arange(4), np.arange(5), np.arange(6), indexing="ij")
+        a = (1 + 2 * i - 3 * j + 0.5 * k).astype(np.float32)
+        g = np.array([[0.25, 1.5, 2.75], [2.9, 3.1, 0.0], [-1.0, 0.0, 0.0]])
+        want = [1 + 0.5 - 4.5 + 1.375, 1 + 5.8 - 9.3, 1.0]
+        np.testing.assert_allclose(retention.trilinear(a, g), want, atol=1e-5)
+
+    def test_every_emitted_particle_is_accounted_for(self):
+        rows = [{"emitted": "10", "reseed_added": "0", "particles": "10"},
+                {"emitted": "10", "reseed_added": "2", "particles": "22"},
+                {"emitted": "0", "reseed_added": "0", "particles": "21"}]
+        self.assertEqual(retention.accounting(rows), (20, 2, 0, 21, 1))
 
 
 class Ridge(unittest.TestCase):
