@@ -12,3 +12,6 @@ add_test(NAME bench_harness COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}
 add_test(NAME bench_docs_current
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/bench.py --render --check)
 set_tests_properties(bench_harness bench_docs_current PROPERTIES LABELS verify TIMEOUT 120)
+# The channel-flow profile reader (capfoam/channel.py) against a written-down field.
+add_test(NAME verify_channel COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_channel.py -v)
+set_tests_properties(verify_channel PROPERTIES LABELS verify TIMEOUT 120)

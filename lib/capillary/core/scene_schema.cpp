@@ -269,7 +269,8 @@ std::vector<Key> declare() {
         k("output.every", T::Integer, "frames", opt, "1", kAtLeastOne, "write every n-th frame"),
         k("output.grids", T::Enum, "", opt, "standard", kAny,
           "grids in each frame: standard (surface, pressure, particles) or diagnostic (also "
-          "surface_wetted, curvature and curvature_across_walls, 1/m)"),
+          "surface_wetted, curvature and curvature_across_walls in 1/m, and the cell-centred "
+          "velocity in m/s)"),
     });
     for (Key& key : v) {
         if (key.path == "solver.transfer") key.choices = {"apic", "flip"};

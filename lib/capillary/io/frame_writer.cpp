@@ -7,11 +7,42 @@
 #include <fmt/format.h>
 #include <openvdb/io/File.h>
 
+#include <array>
 #include <filesystem>
 
 namespace capillary {
 
 std::string frameFileName(int frame) { return fmt::format("frame.{:04d}.vdb", frame); }
+
+namespace {
+
+// u at the cell centres of the band: each component the mean of its two faces,
+// u_a(ijk) = ½ (u_a(ijk − ½e_a) + u_a(ijk + ½e_a)) (grid/mac_velocity.h).
+openvdb::Vec3SGrid::Ptr cellCentredVelocity(const Simulation& sim) {
+    const MacVelocity& u = sim.velocity();
+    auto out = openvdb::Vec3SGrid::create(openvdb::Vec3s(0));
+    out->setTransform(sim.pressure().transform().copy());
+    out->setName("velocity");
+    out->setVectorType(openvdb::VEC_CONTRAVARIANT_RELATIVE);
+    if (!u.comp[0]) return out;
+    out->tree().topologyUnion(u.comp[0]->tree());
+    std::array<openvdb::FloatGrid::ConstAccessor, 3> acc{u.comp[0]->getConstAccessor(),
+                                                         u.comp[1]->getConstAccessor(),
+                                                         u.comp[2]->getConstAccessor()};
+    for (auto it = out->beginValueOn(); it; ++it) {
+        const openvdb::Coord c = it.getCoord();
+        openvdb::Vec3s v;
+        for (int a = 0; a < 3; ++a) {
+            openvdb::Coord up = c;
+            up[a] += 1;
+            v[a] = 0.5f * (acc[a].getValue(c) + acc[a].getValue(up));
+        }
+        it.setValue(v);
+    }
+    return out;
+}
+
+}  // namespace
 
 void writeFrame(const std::string& dir, int frame, const Simulation& sim) {
     namespace fs = std::filesystem;
@@ -34,6 +65,7 @@ void writeFrame(const std::string& dir, int frame, const Simulation& sim) {
         add(&sim.wettedFluidSdf(), "surface_wetted");
         add(sim.curvature(), "curvature");
         add(sim.curvatureAcrossWalls(), "curvature_across_walls");
+        grids.push_back(cellCentredVelocity(sim));
     }
     try {
         openvdb::io::File file(tmp.string());

@@ -11,6 +11,8 @@
 // (κ, 1/m, the cells within 2 voxels of the surface; the surface-tension boundary value is
 // σκ) and, where colliders have a contact angle and ghost_offset > 0,
 // `curvature_across_walls` (κ⊥, 1/m, the ghosts' shear correction, levelset/fluid_sdf.h),
+// and the Vec3SGrid `velocity` (m/s at the band's cell centres, each component the mean
+// of the cell's two MAC faces: the substep's divergence-free, extrapolated velocity),
 // each as the frame's last substep left it. It is written to a temporary name and
 // renamed, so a reader never sees half a frame.
 #pragma once

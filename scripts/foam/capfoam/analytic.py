@@ -95,6 +95,12 @@ def viscous_drop_mode(R, rho, mu, sigma, mode=2):
     return -s1.real, s1.imag
 
 
+def poiseuille(x, x0, x1, rho, g, mu):
+    """Plane Poiseuille flow driven by gravity between no-slip walls at x0 and x1 (m/s,
+    along g): v(x) = rho g (x - x0)(x1 - x) / (2 mu); its peak rho g H^2 / (8 mu)."""
+    return rho * g * (x - x0) * (x1 - x) / (2 * mu)
+
+
 def expected(case):
     """{metric: analytic value} for a Case (cases.Case), from its physics block."""
     ph = case.physics
@@ -117,4 +123,7 @@ def expected(case):
         else:
             out["max_speed"] = 0.0
         return out
+    if case.kind == "channel":
+        H = ph["x1"] - ph["x0"]
+        return {"poiseuille_peak": ph["rho"] * ph["g"] * H * H / (8 * ph["mu"])}
     return {}

@@ -3,7 +3,8 @@
 A case.json says what the tooling needs to know about a case beyond its input files:
 
   {"name": "sessile-drop",
-   "kind": "drop" | "rise" | "sphere",     which metrics apply (see metrics.py)
+   "kind": "drop" | "rise" | "sphere" | "slot" | "puddle"   the frame metrics (metrics.py,
+           | "pour" (retention.py) | "channel" (channel.py) | "flow" | "impact" (stats only)
    "physics": {...},                        sigma, rho, theta, R0, ... (SI, degrees)
    "geometry": {"wall_point": [..], "wall_normal": [..], "axis_point": [..],
                 "openfoam_axisymmetric": true, "wedge_degrees": 5, ...},

@@ -66,7 +66,7 @@ import subprocess
 
 import numpy as np
 
-from . import analytic, retention, run_stats, series
+from . import analytic, channel, retention, run_stats, series
 from .caprun import DEFAULT_BINARY, run_capillary
 from .cases import ROOT, Case, _merge, case_names
 
@@ -293,6 +293,8 @@ def execute(run, work_root, binary=None, keep=False, peers=None, extra_args=()):
     if run.case.kind == "pour":            # the poured water on colliders.0 (retention.py)
         sdf = pathlib.Path(binary or DEFAULT_BINARY).parent / "capillary-sdf"
         summary = retention.summary(out, run.case.geometry, sdf)
+    if run.case.kind == "channel":         # the velocity profile across a channel (channel.py)
+        summary = channel.poiseuille_summary(run.case, out)
     measured = {"summary": summary, "stats": stats, "derived": derived(run.case, rows, summary, stats, out)}
     checks = [evaluate(c, run.case, measured, peers) for c in run.checks]
     rec.update(measured=measured, checks=checks, passed=all(c["pass"] or c.get("report_only") for c in checks) and stats["finite"],
