@@ -21,7 +21,9 @@ are replaced, others kept) or results/quick/<case>.json (--quick, not rendered).
 run missed a tolerance or failed, 2 on bad arguments.
 
 Frames go to build/verify-work/<case>/<run>/ and are deleted after measuring unless
---keep-frames. The solver is build/drivers/capillary-run (--binary to choose).
+--keep-frames. The solver is build/drivers/capillary-run (--binary to choose); a collider
+case (kind "sdf") runs capillary-sdf from the same folder and keeps its .vdb with
+--keep-frames.
 """
 import argparse
 import sys

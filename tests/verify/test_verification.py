@@ -1,18 +1,19 @@
 #!/usr/bin/python3
 """The verification harness's own arithmetic (scripts/foam/capfoam: verification,
-metrics step 7, ridge), against answers written down here.
+metrics step 7, ridge, sdf_metrics), against answers written down here.
 
   /usr/bin/python3 tests/verify/test_verification.py -v
 """
 import math
 import pathlib
 import sys
+import tempfile
 import unittest
 
 import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "scripts" / "foam"))
-from capfoam import metrics, ridge, verification  # noqa: E402
+from capfoam import metrics, ridge, sdf_metrics, verification  # noqa: E402
 from capfoam.cases import Case  # noqa: E402
 
 
@@ -111,6 +112,102 @@ class Ridge(unittest.TestCase):
     def test_a_narrow_ridge_is_an_arc_standing_lower(self):
         _, y, _ = ridge.ridge_of_area(45.0, 0.05 * self.lc ** 2, self.lc)
         self.assertLess(y[0], 0.6 * ridge.flat_top_height(45.0, self.lc))
+
+
+class ColliderSdf(unittest.TestCase):
+    """sdf_metrics on a box, whose signed distance is written down: outside |max(q, 0)|,
+    inside max_a q_a, q = |x − c| − h per axis. The mesh is its 12 triangles, wound
+    inward (the metrics orient it by its volume); the grid is that distance at voxel
+    centres i·dx, clipped to the band, through pyopenvdb — and broken three ways."""
+    dx, band, c = 0.002, 3, np.array([0.0, 0.0, 0.0])
+    h = np.array([0.0502, 0.0302, 0.0402])     # corners 0.1 voxel past a centre: t_a(1 - t_a) = 0.09
+
+    @classmethod
+    def setUpClass(cls):
+        import pyopenvdb as vdb
+        cls.tmp = tempfile.TemporaryDirectory()
+        d = pathlib.Path(cls.tmp.name)
+        lo, hi = cls.c - cls.h, cls.c + cls.h
+        v = [[(hi if i & 1 << a else lo)[a] for a in range(3)] for i in range(8)]
+        f = [(0, 2, 3), (0, 3, 1), (4, 5, 7), (4, 7, 6), (0, 1, 5), (0, 5, 4),
+             (2, 6, 7), (2, 7, 3), (0, 4, 6), (0, 6, 2), (1, 3, 7), (1, 7, 5)]
+        f = [t[::-1] for t in f]                 # inward: the metrics must turn it
+        cls.off = d / "box.off"
+        cls.off.write_text("OFF\n8 12 0\n" + "".join("%.17g %.17g %.17g\n" % tuple(p) for p in v)
+                           + "".join("3 %d %d %d\n" % t for t in f))
+        n0 = np.floor(lo / cls.dx).astype(int) - cls.band - 2
+        n1 = np.ceil(hi / cls.dx).astype(int) + cls.band + 2
+        ijk = np.stack(np.meshgrid(*[np.arange(a, b + 1) for a, b in zip(n0, n1)], indexing="ij"), axis=-1)
+        q = np.abs(ijk * cls.dx - cls.c) - cls.h
+        phi = np.linalg.norm(np.maximum(q, 0), axis=-1) + np.minimum(q.max(axis=-1), 0)
+
+        def write(name, field):
+            g = vdb.FloatGrid(background=cls.band * cls.dx)
+            g.transform = vdb.createLinearTransform(voxelSize=cls.dx)
+            g.gridClass, g.name = vdb.GridClass.LEVEL_SET, "collider"
+            g.copyFromArray(np.clip(field, -cls.band * cls.dx, cls.band * cls.dx).astype(np.float32),
+                            ijk=tuple(int(a) for a in n0))
+            vdb.write(str(d / name), grids=[g])
+            return sdf_metrics.measure(d / name, cls.off, samples=4000, exact=400)
+
+        cls.exact = write("exact.vdb", phi)
+        cls.flipped = write("flipped.vdb", -phi)
+        cls.eroded = write("eroded.vdb", phi + 0.6 * cls.dx)    # the surface 0.6 voxel in
+        cls.steep = write("steep.vdb", 1.1 * phi)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def test_the_exact_field_passes_every_check_of_the_case(self):
+        m = self.exact
+        self.assertEqual(m["vertices"], 8)
+        self.assertLessEqual(m["vertex_bound_excess"], 0.0)
+        self.assertLess(m["exact_error_max"], 1e-4)          # float32 of values up to 3 dx
+        self.assertEqual(m["exact_wrong_sign"], 0.0)
+        self.assertAlmostEqual(m["gradient_median"], 1.0, delta=1e-5)
+        self.assertAlmostEqual(m["volume_mesh"], 8 * np.prod(self.h), delta=1e-12)
+        self.assertLess(abs(m["volume_relative"]), 5e-3)     # the mesher cuts the box's edges
+        self.assertGreater(m["gradient_samples"], 3000)
+        self.assertTrue(m["finite"])
+
+    def test_a_corner_reads_the_trilinear_value_of_the_exact_field(self):
+        # at a corner, t = 0.1 or 0.9 on every axis: the bound is dx (3 * 0.09)^(1/2)
+        bound = math.sqrt(3 * 0.09)
+        self.assertAlmostEqual(self.exact["vertex_abs_max"] - bound, self.exact["vertex_bound_excess"], delta=1e-6)
+
+    def test_a_flipped_sign_fails_the_exact_and_volume_checks(self):
+        self.assertGreater(self.flipped["exact_wrong_sign"], 0.99)
+        self.assertGreater(self.flipped["exact_error_max"], 1.0)
+        self.assertGreater(abs(self.flipped["volume_relative"]), 0.1)
+
+    def test_a_surface_moved_by_0_6_voxel_fails_the_vertex_bound(self):
+        # the exact field's trilinear value at a corner is positive (the box is convex
+        # there); 0.6 dx more takes it past the bound, 0.52 dx
+        self.assertGreater(self.exact["vertex_abs_max"], 0.0)
+        self.assertGreater(self.eroded["vertex_bound_excess"], 0.6 - math.sqrt(3 * 0.09))
+        self.assertAlmostEqual(self.eroded["exact_error_max"], 0.6, delta=1e-3)
+
+    def test_a_field_of_slope_1_1_fails_the_gradient_check(self):
+        self.assertAlmostEqual(self.steep["gradient_median"], 1.1, delta=1e-4)
+
+    def test_a_collider_case_runs_capillary_sdf_beside_capillary_run(self):
+        run = verification.plan("man-sdf", "quick")[0]
+        with tempfile.TemporaryDirectory() as work:
+            rec = verification.execute(run, work, binary=pathlib.Path(work) / "bin" / "capillary-run")
+        self.assertEqual(rec["status"], "unavailable")
+        self.assertIn(str(pathlib.Path(work) / "bin" / "capillary-sdf"), rec["error"])
+        self.assertFalse(rec["passed"])
+        self.assertEqual(rec["command"][rec["command"].index("--dx") + 1], f"{1.8 / run.cells:.12g}")
+
+    def test_the_winding_number_is_one_inside_zero_outside(self):
+        pts, tris = sdf_metrics.read_off(self.off)
+        tris = sdf_metrics.oriented(pts, tris)
+        w = sdf_metrics.winding_number(np.array([[0.01, 0.0, 0.0], [0.06, 0.0, 0.0], [0.0, 0.0, -0.045]]), pts, tris)
+        np.testing.assert_allclose(w, [1.0, 0.0, 0.0], atol=1e-12)
+        # inside: the nearest face, y = 0.0302; outside past an edge: the edge
+        d = sdf_metrics.mesh_distance(np.array([[0.01, 0.0, 0.0], [0.06, 0.04, 0.0]]), pts, tris)
+        np.testing.assert_allclose(d, [0.0302, math.hypot(0.06 - 0.0502, 0.04 - 0.0302)], atol=1e-12)
 
 
 if __name__ == "__main__":

@@ -49,6 +49,11 @@ largest kinetic energy over the most it can be given, available_energy), max_cen
 carried by a plate translating at physics "plate_speed" from "plate_start" (x_c − x0 −
 U t); u_star = |u|max,final √(ρ·2R0/σ) (a static drop's spurious-current
 capillary number), laplace_relative_error (mean of the second half against 2σ/R0).
+
+A case of kind "sdf" runs no flow: its block's "sdf" ({"mesh": path from the repository,
+"scale", "offset", "band", "offset_voxels"}) is handed to capillary-sdf at dx = length /
+cells (execute_sdf), and sdf_metrics.py measures the collider grid it writes against the
+mesh (`sdf.*`; `stats.finite`, `stats.wall_seconds`).
 """
 import datetime
 import json
@@ -57,6 +62,7 @@ import os
 import pathlib
 import platform
 import subprocess
+import time
 
 import numpy as np
 
@@ -258,6 +264,8 @@ def execute(run, work_root, binary=None, keep=False, peers=None):
     """Runs and measures one Run; returns its result record. peers: {variant: measured}
     of the runs at the same resolution, mode and sweep point, for "variant:" references."""
     out = pathlib.Path(work_root) / run.case.name / run.folder
+    if run.case.kind == "sdf":            # a collider's distance field, not a flow
+        return execute_sdf(run, out, binary, keep)
     sets = [f"{k}={v}" for k, v in run.sets.items()]
     status = run_capillary(run.case, work_root, binary, extra_sets=sets, quiet=True, out=out, scene=run.scene)
     rec = {"key": run.key, "mode": run.mode, "variant": run.variant, "cells": run.cells,
@@ -285,6 +293,58 @@ def execute(run, work_root, binary=None, keep=False, peers=None):
     if not keep:
         for frame in out.glob("frame.*.vdb"):
             frame.unlink()
+    return rec
+
+
+def execute_sdf(run, out, binary=None, keep=False):
+    """A case of kind "sdf": capillary-sdf (beside the capillary-run `binary`, by default
+    build/drivers/) builds the mesh collider's band from the block's "sdf" inputs — "mesh"
+    (relative to the repository), "scale", "offset", "band" — at the run's dx into the
+    run's folder; sdf_metrics measures it against the mesh (`sdf.*`, and `stats.finite`).
+    wall_seconds is the driver's (reading the mesh, the AABB tree, the band, writing)."""
+    import shutil
+    from . import sdf_metrics
+    from .cases import check_outside_cases
+    sdf = run.spec["sdf"]
+    exe = (pathlib.Path(binary).parent if binary else ROOT / "build" / "drivers") / "capillary-sdf"
+    mesh = ROOT / sdf["mesh"]
+    offset = sdf.get("offset", [0, 0, 0])
+    check_outside_cases(out)
+    if out.exists():
+        shutil.rmtree(out)
+    out.mkdir(parents=True)
+    vdb = out / "collider.vdb"
+    cmd = [str(exe), str(mesh), "--scale", f"{sdf.get('scale', 1):.12g}", "--dx", f"{run.dx:.12g}",
+           "--band", f"{sdf.get('band', 3):g}", "--offset", ",".join(f"{v:.12g}" for v in offset),
+           "--out", str(vdb)]
+    rec = {"key": run.key, "mode": run.mode, "variant": run.variant, "cells": run.cells,
+           "factor": run.factor, "value": run.value,
+           "resolution": run.spec["resolution"]["label"], "dx": run.dx, "sweep": run.sweep,
+           "set": {**sdf, "dx": run.dx}, "command": cmd, "commit": commit(), "machine": machine(),
+           "finished": datetime.datetime.now().isoformat(timespec="seconds")}
+    missing = next((f"{p} is missing" + (" (scripts/setup.sh extracts the meshes)" if p == mesh else " (not built)")
+                    for p in (exe, mesh) if not p.is_file()), None)
+    if missing:
+        rec.update(status="unavailable", error=missing, passed=False, checks=[])
+        return rec
+    t0 = time.monotonic()
+    proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    wall = round(time.monotonic() - t0, 2)
+    (out / "capillary-sdf.log").write_text(proc.stdout + proc.stderr)
+    if proc.returncode != 0:
+        rec.update(status="failed", error=(proc.stderr or proc.stdout).strip()[-2000:], passed=False, checks=[],
+                   wall_seconds=wall)
+        return rec
+    t0 = time.monotonic()
+    m = sdf_metrics.measure(vdb, mesh, sdf.get("scale", 1), offset, offset_voxels=sdf.get("offset_voxels", 1.0))
+    measured = {"sdf": m, "stats": {"finite": m["finite"], "wall_seconds": wall,
+                                    "measure_seconds": round(time.monotonic() - t0, 2)}}
+    checks = [evaluate(c, run.case, measured) for c in run.checks]
+    rec.update(status="ok", measured=measured, checks=checks,
+               passed=all(c["pass"] or c.get("report_only") for c in checks) and m["finite"],
+               wall_seconds=wall, threads=len(os.sched_getaffinity(0)))   # TBB's default: every core it may use
+    if not keep:
+        vdb.unlink()
     return rec
 
 
