@@ -73,7 +73,7 @@ import time
 import numpy as np
 
 from . import analytic, channel, retention, run_stats, series
-from .caprun import DEFAULT_BINARY, run_capillary
+from .caprun import DEFAULT_BINARY, run_capillary, run_measured
 from .cases import ROOT, Case, _merge, case_names
 
 RESULTS = ROOT / "results"
@@ -346,8 +346,9 @@ def execute_sdf(run, out, binary=None, keep=False):
         rec.update(status="unavailable", error=missing, passed=False, checks=[])
         return rec
     t0 = time.monotonic()
-    proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    proc, rss = run_measured(cmd)
     wall = round(time.monotonic() - t0, 2)
+    rec["peak_rss_bytes"] = rss
     (out / "capillary-sdf.log").write_text(proc.stdout + proc.stderr)
     if proc.returncode != 0:
         rec.update(status="failed", error=(proc.stderr or proc.stdout).strip()[-2000:], passed=False, checks=[],
