@@ -12,8 +12,9 @@
 // uniformly, by an amount that falls as 1/length (measured at 16 cells across: core
 // 2.4%, 1.3%, 0.7% fast for slabs 6, 12, 24 H long); the slab here is 24 H long and the
 // profile is read at its mid-height. Asserted: max |v − v_exact| / v_max within 2% at 16
-// and 32 cells across the gap and 3% at 8 (measured 1.5%, 0.7%, 0.5%; the solve alone
-// converges at second order, the 32-cell figure is held by the ends).
+// and 32 cells across the gap and 3% at 8 (the solve alone converges at second order,
+// the 32-cell figure is held by the ends). The same with the plates a fiftieth and a
+// two-hundred-fiftieth of a voxel past the cell centres, where the no-slip ghost clamps.
 //
 // Rigid rotation: ε = 0 for a rigid motion and the stress is symmetric, so a spinning
 // ball of very viscous liquid (μ = 1 Pa·s, ω = 20 rad/s, R = 6 mm) in free flight keeps
@@ -48,11 +49,12 @@ namespace {
 
 constexpr double kRho = 1000, kMu = 1.0, kG = 9.81, kGap = 1e-3, kSlab = 24 * kGap;
 
-// max |v − v_exact| / v_max over the gap at the slab's mid-height.
-double poiseuilleError(int cellsAcross) {
+// max |v − v_exact| / v_max over the gap at the slab's mid-height; the plates' surfaces
+// at x0 = plateVoxels·dx and x1 = x0 + H.
+double poiseuilleError(int cellsAcross, double plateVoxels = 1.25) {
     const double dx = kGap / cellsAcross;
-    const double x0 = 1.25 * dx, x1 = x0 + kGap;  // plate surfaces, off the face lattice
-    const double width = x1 + 1.75 * dx;          // 3 cells beyond each plate surface
+    const double x0 = plateVoxels * dx, x1 = x0 + kGap;  // plate surfaces, off the face lattice
+    const double width = kGap + 3 * dx;                  // 3 cells of plate in all
     const std::string yaml =
         fmt::format(R"(
 domain: {{min: [0, 0, 0], max: [{w}, {ymax}, {zmax}], dx: {dx}, walls: free_slip}}
@@ -186,6 +188,15 @@ TEST(Viscosity, PlanePoiseuilleProfile) {
     EXPECT_LT(poiseuilleError(8), 0.03);
     EXPECT_LT(poiseuilleError(16), 0.02);
     EXPECT_LT(poiseuilleError(32), 0.02);
+}
+
+// The plates a fiftieth of a voxel past the cell-centre lattice (x0 = 1.52 dx): the
+// v-faces beside them lie 0.02 dx inside the liquid, θ = 0.02, where the no-slip ghost is
+// clamped; the wall sample's volume is raised with it (solvers/viscosity_solve.h), or
+// those faces would keep a fiftieth of their drag and the profile would run fast.
+TEST(Viscosity, PlanePoiseuilleWithPlatesJustPastTheCellCentres) {
+    EXPECT_LT(poiseuilleError(16, 1.52), 0.02);
+    EXPECT_LT(poiseuilleError(16, 1.504), 0.02);
 }
 
 TEST(Viscosity, RigidRotationIsNotDamped) {

@@ -14,7 +14,8 @@ namespace capillary {
 
 namespace {
 
-constexpr double kThetaMin = 0.1;    // see the header: no-slip ghost clamp
+constexpr double kThetaMin = 0.02;   // see the header: no-slip ghost clamp
+constexpr double kRawThetaFloor = 1e-6;  // a fluid face on the wall itself: V scaled 1e5×
 constexpr double kMassFloor = 1e-3;  // see the header: V_min of air faces in a stencil
 constexpr double kJacobiUpTo = 100;  // see the header: the default PC by stiffness
 
@@ -48,11 +49,14 @@ struct Term {
 };
 
 // A strain sample ε_s = Σ coef·u + constant, with its energy weight 2 dt m μ V / ρ.
+// volumeScale: θ_min/θ of a ghost difference whose θ was clamped (1 if none was), by
+// which V is raised, to at most 1 (see the header).
 struct Stencil {
     int n = 0;
     Term terms[4];
     double constant = 0;
     double weight = 0;
+    double volumeScale = 1;
 };
 
 // Everything a thread needs to write stencils and rows (it holds accessors).
@@ -101,7 +105,7 @@ public:
         Coord hi = k;
         hi[a] += 1;
         difference(a, hi, k, a, 1.0, s);
-        s.weight = weight(cell_.getValue(k), g_.cellCenter(k), 1.0);
+        s.weight = weight(cell_.getValue(k) * s.volumeScale, g_.cellCenter(k), 1.0);
         return s;
     }
     // ε_ab at the edge parallel to d = 3 − a − b at voxel k: ½(∂u_a/∂x_b + ∂u_b/∂x_a).
@@ -115,13 +119,14 @@ public:
         lo[a] -= 1;
         difference(b, k, lo, a, 0.5, s);
         const Vec3d x = g_.indexToWorld(k.asVec3d() + edgeOffset(d));
-        s.weight = weight(edge_[size_t(d)].getValue(k), x, 2.0);
+        s.weight = weight(edge_[size_t(d)].getValue(k) * s.volumeScale, x, 2.0);
         return s;
     }
 
 private:
     double weight(double volume, const Vec3d& x, double multiplicity) const {
         if (volume <= 0) return 0;
+        volume = std::min(volume, 1.0);
         const double mu = in_.viscosity * in_.solids->roughnessMultiplier(x, g_.dx());
         return 2 * in_.dt * multiplicity * mu * volume / in_.density;
     }
@@ -163,7 +168,10 @@ private:
         const Vec3d xF = g_.faceCenter(fluid, comp), xS = g_.faceCenter(solid, comp);
         const double phiF = std::max(wall ? g_.wallDistance(xF, axis) : in_.solids->phi(xF), 0.0);
         const double phiS = std::min(wall ? g_.wallDistance(xS, axis) : in_.solids->phi(xS), 0.0);
-        const double theta = phiF - phiS > 0 ? std::max(phiF / (phiF - phiS), kThetaMin) : 1.0;
+        const double raw = phiF - phiS > 0 ? phiF / (phiF - phiS) : 1.0;
+        const double theta = std::max(raw, kThetaMin);
+        if (raw < kThetaMin)  // the sample's liquid part is ~raw·dx: weigh it as θ_min·dx
+            s.volumeScale = std::max(s.volumeScale, kThetaMin / std::max(raw, kRawThetaFloor));
         const double sign = solidHi ? -1.0 : 1.0;  // (u_fluid − u_s) enters with this sign
         add(comp, fluid, sign * scale / (theta * h), s);
         s.constant -= sign * scale * solidVelocity(comp, solid) / (theta * h);

@@ -29,8 +29,14 @@
 // a domain wall) uses the ghost value that puts the solid's velocity on the solid
 // surface, u_s + (u_fluid − u_s) φ_s/φ_fluid, so the difference becomes
 // (u_fluid − u_s)/(θ dx) with θ = φ_fluid/(φ_fluid − φ_s) the fluid side's share
-// (clamped below by θ_min = 0.1: the viscous stiffness grows as 1/θ², and a face within
-// a tenth of a voxel of the wall is effectively on it). φ here is the distance to the
+// (clamped below by θ_min = 0.02: the stiffness of a wall sample grows as 1/θ, and a
+// face within a fiftieth of a voxel of the wall is effectively on it). The stress sample straddling the
+// wall holds liquid over about θ·dx of its width (its control-volume fraction V, which
+// leaves the solid out), so its shear work μ V (Δu/(θ dx))² is μ Δu²/(θ dx²); where θ is
+// clamped, V is raised by θ_min/θ (to at most 1) to keep that work μ Δu²/(θ_min dx²).
+// Otherwise a face a hundredth of a voxel from the wall would keep a hundredth of its
+// drag and slide almost freely (cases/poiseuille puts the plates a few hundredths of a
+// voxel past the cell-centre lattice at 16 cells across). φ here is the distance to the
 // nearest solid or domain wall. This is second order for walls parallel to the grid
 // planes (plane Poiseuille flow), and keeps A symmetric (the known u_s goes to the
 // right-hand side). Solid faces themselves are not changed. Free-slip domain walls

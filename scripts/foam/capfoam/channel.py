@@ -4,7 +4,8 @@
 
 Reads the frame's `velocity` grid (output.grids: diagnostic; m/s at cell centres, each
 component the mean of its two MAC faces), takes the row of cells at the height
-physics "y_read", averages the component along gravity over z, and compares it at the
+physics "y_read" inside the run's domain (run.json), averages the component along
+gravity over z, and compares it at the
 cell centres strictly between the walls x0 < x < x1 with analytic.poiseuille:
 
   profile_error  max |v − v_exact| / v_exact,peak      (v along gravity, positive down)
@@ -17,8 +18,10 @@ from . import analytic
 from .readers import capillary_frames
 
 
-def read_velocity_row(path, y):
-    """(x of the cell centres, mean over z of −v_y) in the cell row containing height y."""
+def read_velocity_row(path, y, domain=None):
+    """(x of the cell centres, mean over z of −v_y) in the cell row containing height y;
+    domain = (lo, hi): only the cells whose centres lie inside it (the band, and so the
+    grid, reaches a few voxels beyond the domain's walls)."""
     import pyopenvdb as vdb
     grid = vdb.read(str(path), "velocity")
     dx = float(grid.transform.voxelSize()[0])
@@ -31,7 +34,27 @@ def read_velocity_row(path, y):
     if not 0 <= j < arr.shape[1]:
         raise ValueError(f"{path}: the height {y} m is outside the velocity grid")
     x = origin[0] + (lo[0] + np.arange(arr.shape[0])) * dx
-    return x, -arr[:, j, :, 1].mean(axis=1).astype(float)
+    z = origin[2] + (lo[2] + np.arange(arr.shape[2])) * dx
+    keep_x = np.ones_like(x, dtype=bool)
+    keep_z = np.ones_like(z, dtype=bool)
+    if domain is not None:
+        (x_lo, _, z_lo), (x_hi, _, z_hi) = domain
+        keep_x = (x > x_lo) & (x < x_hi)
+        keep_z = (z > z_lo) & (z < z_hi)
+    row = -arr[:, j, :, 1][np.ix_(keep_x, keep_z)]
+    return x[keep_x], row.mean(axis=1).astype(float)
+
+
+def _domain(out_dir):
+    import json
+    import pathlib
+    import yaml
+    run = pathlib.Path(out_dir) / "run.json"
+    if not run.is_file():
+        return None
+    scene = json.loads(run.read_text()).get("scene") or {}
+    d = (yaml.safe_load(scene) if isinstance(scene, str) else scene).get("domain")
+    return (d["min"], d["max"]) if d else None
 
 
 def poiseuille_summary(case, out_dir):
@@ -39,7 +62,7 @@ def poiseuille_summary(case, out_dir):
     if not frames:
         raise ValueError(f"{out_dir}: no frames")
     ph = case.physics
-    x, v = read_velocity_row(frames[-1][1], ph["y_read"])
+    x, v = read_velocity_row(frames[-1][1], ph["y_read"], _domain(out_dir))
     inside = (x > ph["x0"]) & (x < ph["x1"])
     if inside.sum() < 2:
         raise ValueError(f"{out_dir}: fewer than two cell centres between the walls")
