@@ -50,6 +50,17 @@ class PerfReport(unittest.TestCase):
         self.assertEqual([r[0] for r in rows], [41.25, 3.50, 0.10])
 
 
+class Symbols(unittest.TestCase):
+    def test_templates_and_signatures_fold(self):
+        sym = ("openvdb::v10_0::tools::FastSweeping<openvdb::v10_0::Grid<openvdb::v10_0::tree::Tree<int> >, "
+               "float>::SweepingKernel::sweep()::{lambda(tbb::blocked_range<unsigned long> const&)#1}::operator()")
+        self.assertEqual(P._short(sym), "openvdb::tools::FastSweeping<…>::SweepingKernel::sweep()::{lambda(…)#1}::operator()")
+
+    def test_perf_padding_columns_are_dropped(self):
+        rows = B.parse_perf_report("    19.21%  capillary-run   [.] capillary::MacSampler::component    -      -  \n")
+        self.assertEqual(rows, [(19.21, "capillary-run", "capillary::MacSampler::component")])
+
+
 class SdfSummary(unittest.TestCase):
     def test_summary_line(self):
         log = ("capillary-sdf: AABB tree in 0.04 s; mesh is closed (0 border edges)\n"

@@ -134,6 +134,8 @@ def parse_perf_report(text, limit=15):
                 pct = float(parts[0].rstrip("%"))
             except ValueError:
                 continue
+            while parts and parts[-1] == "-":          # the empty columns perf pads with
+                parts.pop()
             rows.append((pct, parts[1], " ".join(parts[3:])))
     rows.sort(key=lambda r: -r[0])
     return rows[:limit]

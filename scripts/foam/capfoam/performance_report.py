@@ -108,8 +108,21 @@ def profile_block(doc):
     return "\n\n".join(out)
 
 
-def _short(symbol, width=90):
-    s = re.sub(r"\s+", " ", symbol.replace("[.] ", "").replace("[k] ", ""))
+def _short(symbol, width=100):
+    """A C++ symbol readable in a table: template arguments and lambda signatures folded
+    to <…> and (…), OpenVDB's versioned namespace dropped."""
+    s = re.sub(r"\s+", " ", symbol).replace("openvdb::v10_0::", "openvdb::")
+    out, depth = [], 0
+    for ch in s:
+        if ch == "<":
+            if depth == 0:
+                out.append("<…>")
+            depth += 1
+        elif ch == ">" and depth:
+            depth -= 1
+        elif depth == 0:
+            out.append(ch)
+    s = re.sub(r"\(([^()]|\([^()]*\))+\)", "(…)", "".join(out))
     return s if len(s) <= width else s[: width - 1] + "…"
 
 
