@@ -188,7 +188,8 @@ def map_section(name, runs):
         if r.get("status") != "ok":
             what, need = "run failed", (r.get("error") or "").splitlines()[0][:160] if r.get("error") else ""
         else:
-            what = ", ".join(f"{c['label']} {_fmt(c.get('measured'), c.get('unit', ''))}" for c in failed)
+            what = ", ".join(f"{c['label']} {_fmt(c.get('measured'), c.get('unit', ''))}"
+                             f"{UNITS.get(c.get('unit', ''), (1.0, ''))[1]}" for c in failed)
             need = "; ".join(c.get("advice", "") for c in failed)
         lines.append(f"| {r.get('factor') or '—'} | {r.get('value') or _sweep(r)} | {r['resolution']} = {r['cells']:g} | "
                      f"{'✓' if r.get('passed') else '✗'} | {what or '—'} | {need or '—'} | "
