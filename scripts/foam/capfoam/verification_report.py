@@ -100,7 +100,8 @@ def validation_md(docs):
         passed = sum(1 for r in runs if r.get("passed"))
         wall = sum(r.get("wall_seconds") or 0 for r in runs)
         claim = doc.get("claim") or ""
-        lines.append(f"| [{name}](#{name}) | {claim} | {passed} / {len(runs)} | {wall:.0f} |")
+        count = f"{passed} / {len(runs)}" if runs else f"not run (`scripts/verify.py --full {name}`)"
+        lines.append(f"| [{name}](#{name}) | {claim} | {count} | {wall:.0f} |")
     lines += ["", "## Speed and accuracy", "",
               "Each run's first check with a reference (an order between variants is not one): its",
               "relative error against the run's wall time, for every case and resolution (the trade",
@@ -226,7 +227,7 @@ def readme_block(docs):
     for name, doc in docs:
         runs = doc.get("runs", [])
         lines.append(f"| [{name}](docs/validation.md#{name}) | {doc.get('claim', '')} | "
-                     f"{sum(1 for r in runs if r.get('passed'))} / {len(runs)} |")
+                     + (f"{sum(1 for r in runs if r.get('passed'))} / {len(runs)} |" if runs else "not run |"))
     lines += ["", END]
     return "\n".join(lines)
 
