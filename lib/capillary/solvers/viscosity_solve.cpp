@@ -14,10 +14,10 @@ namespace capillary {
 
 namespace {
 
-constexpr double kThetaMin = 0.02;   // see the header: no-slip ghost clamp
+constexpr double kThetaMin = 0.02;       // see the header: no-slip ghost clamp
 constexpr double kRawThetaFloor = 1e-6;  // a fluid face on the wall itself: V scaled 1e5×
-constexpr double kMassFloor = 1e-3;  // see the header: V_min of air faces in a stencil
-constexpr double kJacobiUpTo = 100;  // see the header: the default PC by stiffness
+constexpr double kMassFloor = 1e-3;      // see the header: V_min of air faces in a stencil
+constexpr double kJacobiUpTo = 100;      // see the header: the default PC by stiffness
 
 using openvdb::Coord;
 using openvdb::Vec3d;
