@@ -22,7 +22,7 @@ default until 2026-12-17, which is 1 since).
            T = 2 pi sqrt(rho R^3/(8 sigma)).
 
 Frames are written every k substeps (frame length k c dt_cap (1 - 1e-9), so frames never
-shorten a step). Results: docs/figures/surface_tension_study.json and PNG plots there;
+shorten a step). Results: results/surface_tension_study.json, and PNG plots in docs/figures;
 the JSON records the commit and whether lib/ or drivers/ had uncommitted changes.
 
 Usage:
@@ -312,7 +312,7 @@ def main():
     parts = args.only.split(",")
     figdir = Path(args.figures)
     figdir.mkdir(parents=True, exist_ok=True)
-    path = figdir / "surface_tension_study.json"
+    path = ROOT / "results" / "surface_tension_study.json"   # data beside the other results
     res = json.loads(path.read_text()) if path.exists() else {}
     res["constants"] = {"R": R, "rho": RHO, "sigma": SIGMA, "laplace_pa": LAPLACE,
                         "rayleigh_ms": 1e3 * RAYLEIGH, "capillary_cfl_default": C_STUDY}

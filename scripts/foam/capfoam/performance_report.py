@@ -23,6 +23,8 @@ def _g(v, digits=3):
         return "—"
     if isinstance(v, int) or (isinstance(v, float) and v.is_integer() and abs(v) >= 1000):
         return f"{int(v):,}".replace(",", " ")
+    if v and abs(v) < 1e-3:                 # 1.054e-04, not a run of digits like 0.0001054
+        return f"{v:.{digits - 1}e}"
     return f"{v:.{digits}g}"
 
 

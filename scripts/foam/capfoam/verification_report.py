@@ -29,6 +29,11 @@ def _fmt(v, unit="", digits=4):
     return f"{x:.{digits}g}"
 
 
+def _count(n):
+    """An integer with thin groups of three (1 569 870), or — when there is none."""
+    return "—" if n is None else f"{int(n):,}".replace(",", " ")
+
+
 def _tolerance(c):
     unit = c.get("unit", "")
     sym = UNITS.get(unit, (1.0, unit))[1]
@@ -116,7 +121,7 @@ def validation_md(docs):
             c = next((c for c in r.get("checks", []) if _accuracy(c) and c.get("reference")), None)
             lines.append(f"| {name} | {r.get('variant') or '—'} | {r['resolution']} = {r['cells']:g} | "
                          f"{c['label'] if c else '—'} | {_error(c) if c else '—'} | "
-                         f"{_fmt(r.get('wall_seconds'), '', 4)} | {r.get('substeps', '—')} | {r.get('particles', '—')} |")
+                         f"{_fmt(r.get('wall_seconds'), '', 4)} | {_count(r.get('substeps'))} | {_count(r.get('particles'))} |")
     for name, doc in docs:
         lines += ["", f"## {name}", "", doc.get("claim", ""), "", f"Reference: {doc.get('reference', '')}", "",
                   f"Case: [`cases/{name}/`](../cases/{name}/README.md). "
@@ -164,7 +169,7 @@ def convergence_table(runs):
             row += ["run failed"] + [""] * (len(checks) - 1)
         else:
             row += [_cell(by[c["label"]]) if c["label"] in by else "" for c in checks]
-        row += [_fmt(r.get("wall_seconds"), "", 4), str(r.get("substeps", "—")), str(r.get("particles", "—")),
+        row += [_fmt(r.get("wall_seconds"), "", 4), _count(r.get("substeps")), _count(r.get("particles")),
                 str(r.get("threads", "—"))]
         lines.append("| " + " | ".join(row) + " |")
     lines += ["", "A cell is the measured value (its error against the reference) and ✓ or ✗ against "
