@@ -15,7 +15,7 @@ cell centres strictly between the walls x0 < x < x1 with analytic.poiseuille:
 import numpy as np
 
 from . import analytic
-from .readers import capillary_frames
+from .readers import capillary_frames, run_domain
 
 
 def read_velocity_row(path, y, domain=None):
@@ -45,24 +45,12 @@ def read_velocity_row(path, y, domain=None):
     return x[keep_x], row.mean(axis=1).astype(float)
 
 
-def _domain(out_dir):
-    import json
-    import pathlib
-    import yaml
-    run = pathlib.Path(out_dir) / "run.json"
-    if not run.is_file():
-        return None
-    scene = json.loads(run.read_text()).get("scene") or {}
-    d = (yaml.safe_load(scene) if isinstance(scene, str) else scene).get("domain")
-    return (d["min"], d["max"]) if d else None
-
-
 def poiseuille_summary(case, out_dir):
     frames = capillary_frames(out_dir)
     if not frames:
         raise ValueError(f"{out_dir}: no frames")
     ph = case.physics
-    x, v = read_velocity_row(frames[-1][1], ph["y_read"], _domain(out_dir))
+    x, v = read_velocity_row(frames[-1][1], ph["y_read"], run_domain(out_dir))
     inside = (x > ph["x0"]) & (x < ph["x1"])
     if inside.sum() < 2:
         raise ValueError(f"{out_dir}: fewer than two cell centres between the walls")

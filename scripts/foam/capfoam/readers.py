@@ -151,20 +151,24 @@ def read_vdb(path, time, grid_name="surface", domain=None):
                     pressure=pressure)
 
 
+def run_domain(out_dir):
+    """(min, max) of the domain in DIR/run.json's resolved scene, or None without one."""
+    import json
+    import yaml
+    run = pathlib.Path(out_dir) / "run.json"
+    if not run.is_file():
+        return None
+    scene = json.loads(run.read_text()).get("scene") or {}
+    scene = yaml.safe_load(scene) if isinstance(scene, str) else scene
+    d = (scene or {}).get("domain")
+    return (d["min"], d["max"]) if d else None
+
+
 def read_capillary(out_dir, fps):
     """Snapshots of capillary's DIR/frame.NNNN.vdb; frame N is at time N/fps. The frames
     hold no velocities, so `speed` is stats.csv's max_speed of the frame's last substep
     (one value), when DIR/stats.csv is there."""
-    run = pathlib.Path(out_dir) / "run.json"
-    domain = None
-    if run.is_file():                      # the scene as run: crop to its domain
-        import json
-        import yaml
-        scene = json.loads(run.read_text()).get("scene") or {}
-        scene = yaml.safe_load(scene) if isinstance(scene, str) else scene
-        d = (scene or {}).get("domain")
-        if d:
-            domain = (d["min"], d["max"])
+    domain = run_domain(out_dir)           # the scene as run: crop to its domain
     snaps = [read_vdb(p, n / fps, domain=domain) for n, p in capillary_frames(out_dir)]
     stats = pathlib.Path(out_dir) / "stats.csv"
     if stats.is_file():
